@@ -117,7 +117,8 @@ def main() -> None:
         for town, (ds, rc, ik) in PAPER.items():
             cells = [*ds, *rc]
             out.append(f"| {town} | " + " | ".join(f"{v:.2f}" for v in cells) + f" | {ik[0]:.2f} | {ik[1]:.2f} |")
-    out += ["", "## Routes that did not complete", "", "| expert | seed | route | status | RC |", "|---|---|---|---|---|"]
+    out += ["", "## Routes that did not complete", "", "| expert | seed | route | status | RC |",
+            "|---|---|---|---|---|"]
     out += lines_fail or ["| – | – | – | none | – |"]
     out += ["", "## Every infraction", "", "| expert | seed | route | key | message |", "|---|---|---|---|---|"]
     out += lines_inf or ["| – | – | – | none | – |"]

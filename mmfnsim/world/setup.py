@@ -141,9 +141,10 @@ def _object_type_id(obj) -> str:
     return bps.STATIC_OBJECT
 
 
-def add_static_geometry(physics, town, signals) -> None:
-    """Map objects with a height as static shapes (id 0); signal posts the map has no object for as poles."""
-    solid_xy = []
+def solid_objects(town) -> list[tuple[object, shapely.Polygon]]:
+    """(object, footprint polygon) of the map objects the World makes solid: a height of 0.3 m or more,
+    a real footprint, and not a marking (crosswalks, parking spaces...)."""
+    got = []
     for obj in town.objects:
         kind = f"{obj.type} {obj.name}".lower()
         if obj.height < 0.3 or any(w in kind for w in NON_SOLID_OBJECTS) or len(obj.footprint) < 3:
@@ -151,8 +152,15 @@ def add_static_geometry(physics, town, signals) -> None:
         poly = shapely.Polygon(obj.footprint)
         if not poly.is_valid:
             poly = poly.buffer(0)
-        if poly.is_empty:
-            continue
+        if not poly.is_empty:
+            got.append((obj, poly))
+    return got
+
+
+def add_static_geometry(physics, town, signals) -> None:
+    """Map objects with a height as static shapes (id 0); signal posts the map has no object for as poles."""
+    solid_xy = []
+    for obj, poly in solid_objects(town):
         tid = _object_type_id(obj)
         solid_xy.append(np.asarray(poly.centroid.coords)[0])
         if abs(poly.convex_hull.area - poly.area) < 0.05 * max(poly.area, 1e-6):

@@ -16,7 +16,7 @@ def test_snapshot_writes_every_sensor(tmp_path):
     rgb = cv2.imread(str(tmp_path / "rgb.png"))
     assert rgb.shape == (300, 400, 3) and rgb.std() > 10
     lidar = np.load(tmp_path / "lidar.npy")
-    assert lidar.dtype == np.float32 and lidar.shape[1] == 4 and len(lidar) > 10_000   # a half sweep (about 30 000 rays; the sky returns nothing)
+    assert lidar.dtype == np.float32 and lidar.shape[1] == 4 and len(lidar) > 10_000   # half a sweep, less the sky
     radar = np.load(tmp_path / "radar.npy")
     assert radar.shape[1] == 5 and set(np.unique(radar[:, 4])) <= {0.0, 1.0}
     assert cv2.imread(str(tmp_path / "topdown.png")).shape[:2] == (512, 512)

@@ -21,6 +21,7 @@ from mmfnsim.world.blueprints import get_blueprint
 from mmfnsim.world.control import VehicleControl
 from mmfnsim.world.dynamics import VehicleParams
 from mmfnsim.world.overlaps import box_overlap_scalar
+from mmfnsim.world.setup import solid_objects
 from mmfnsim.world.snapshot import ActorKind
 
 if TYPE_CHECKING:
@@ -32,7 +33,6 @@ MAX_THROTTLE, MAX_BRAKE, MAX_STEER = 0.75, 0.3, 0.8     # CARLA 0.9.10 LocalPlan
 KP, KI = 0.5, 0.3          # speed PI on the m/s error
 LATERAL_ACCEL = 6.0      # m/s^2: curve speed cap (an adaptation, see docs/scenarios.md)
 CROSSING_CARS = ("vehicle.tesla.model3", "vehicle.audi.tt", "vehicle.nissan.micra", "vehicle.toyota.prius")
-_NON_SOLID = ("crosswalk", "roadmark", "parkingspace", "patch", "none", "-1", "speed", "marking")
 
 
 def row_of(snap: Snapshot, actor_id: int) -> int | None:
@@ -71,21 +71,11 @@ _SOLIDS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 def _solid_objects(town: Town):
-    """(polygons, bounding boxes) of the map objects the World makes solid (see world/setup.py)."""
+    """(polygons, bounding boxes) of the map objects the World makes solid, cached per Town."""
     got = _SOLIDS.get(town)
     if got is None:
-        polys = []
-        for obj in town.objects:
-            kind = f"{obj.type} {obj.name}".lower()
-            if obj.height < 0.3 or any(w in kind for w in _NON_SOLID) or len(obj.footprint) < 3:
-                continue
-            poly = shapely.Polygon(obj.footprint)
-            if not poly.is_valid:
-                poly = poly.buffer(0)
-            if not poly.is_empty:
-                polys.append(poly)
-        boxes = np.array([p.bounds for p in polys], float).reshape(-1, 4)
-        got = (polys, boxes)
+        polys = [poly for _, poly in solid_objects(town)]
+        got = (polys, np.array([p.bounds for p in polys], float).reshape(-1, 4))
         _SOLIDS[town] = got
     return got
 

@@ -30,8 +30,8 @@ from mmfnsim.leaderboard.scenarios.paths import (
     RouteDistance,
     ScenarioSetupError,
     advance,
+    step_right,
 )
-from mmfnsim.map import LaneType
 from mmfnsim.world.walkers import WalkerControl
 
 PROP = "static.prop.vendingmachine"
@@ -51,19 +51,8 @@ class DynamicObjectCrossing(ScenarioBehavior):
         s = self.s
         tx, ty, tz, _ = s.trigger
         ref = s.town.get_waypoint(tx, ty)
-        n, start, wp = 1, START_DISTANCE, ref
-        while True:
-            nxt = wp.get_right_lane()
-            n += 1
-            if nxt is None or nxt.lane_type == LaneType.SIDEWALK:
-                break
-            if nxt.lane_type == LaneType.SHOULDER:
-                if nxt.lane_width > 2.0:
-                    start += LANE_STEP
-                    wp = nxt
-                break
-            start += LANE_STEP
-            wp = nxt
+        wp, steps, taken = step_right(ref, lambda shoulder: shoulder.lane_width > 2.0)
+        n, start = 1 + steps, START_DISTANCE + LANE_STEP * taken
         self.n = n
         self.speed = 3.0 + 0.4 * n
         self.width = ref.lane_width + 1.25 * ref.lane_width * n

@@ -195,25 +195,28 @@ def after_turn_index(route: DenseRoute, xyz) -> int:
             return idx
 
 
-def rightmost_lane_s4(wp: Waypoint) -> tuple[Waypoint, int]:
-    """SR1 ``get_right_driving_lane`` (S4): step right until a sidewalk, a shoulder or nothing.
+def step_right(wp: Waypoint, take_shoulder) -> tuple[Waypoint, int, int]:
+    """SR1's walk to the right (S3, S4): step right until a sidewalk, a shoulder or nothing.
 
-    Each step counts one lane change; a parking-like shoulder (wider than 2 m, then a shoulder, then a
-    sidewalk) is taken and counts one more.  Other lane types are stepped over like driving lanes.
+    Other lane types are stepped over like driving lanes; a shoulder ends the walk, stepped onto when
+    ``take_shoulder(shoulder)``.  Returns (the last lane stepped onto, steps tried, lanes stepped onto).
     """
-    n = 0
+    steps = taken = 0
     while True:
         nxt = wp.get_right_lane()
-        n += 1
+        steps += 1
         if nxt is None or nxt.lane_type == LaneType.SIDEWALK:
-            break
+            return wp, steps, taken
         if nxt.lane_type == LaneType.SHOULDER:
-            if _parking_like(nxt):
-                n += 1
-                wp = nxt
-            break
-        wp = nxt
-    return wp, n
+            return (nxt, steps, taken + 1) if take_shoulder(nxt) else (wp, steps, taken)
+        wp, taken = nxt, taken + 1
+
+
+def rightmost_lane_s4(wp: Waypoint) -> tuple[Waypoint, int]:
+    """SR1 ``get_right_driving_lane`` (S4): the right walk, counting one lane change per step; a
+    parking-like shoulder (wider than 2 m, then a shoulder, then a sidewalk) is taken and counts one more."""
+    wp, steps, _ = step_right(wp, _parking_like)
+    return wp, steps + int(wp.lane_type == LaneType.SHOULDER)
 
 
 def _parking_like(wp: Waypoint) -> bool:
