@@ -58,6 +58,7 @@ class ScenarioBehavior:
     def __init__(self, setup: ScenarioSetup):
         self.s = setup
         self.actors: list[int] = []
+        self.destroyed: list[int] = []      # actors it spawned and has destroyed (kept for the record)
         self.outcome: str | None = None     # how it ended when not the SR1 way (a timeout, nothing spawned)
 
     def setup(self) -> None:
@@ -74,11 +75,17 @@ class ScenarioBehavior:
         """A hook for scenarios that alter the ego's control (S1 noise when enabled)."""
         return control
 
+    def destroy_actor(self, aid: int) -> None:
+        """Destroy one actor this scenario spawned."""
+        self.s.world.destroy(aid)
+        if aid in self.actors:
+            self.actors.remove(aid)
+            self.destroyed.append(aid)
+
     def cleanup(self) -> None:
         """Destroy every actor this scenario spawned (called once when it finishes or the route ends)."""
-        for aid in self.actors:
-            self.s.world.destroy(aid)
-        self.actors = []
+        for aid in list(self.actors):
+            self.destroy_actor(aid)
 
 
 BEHAVIORS: dict[str, type[ScenarioBehavior]] = {}
@@ -108,8 +115,10 @@ class ActiveScenario:
                "triggered": self.triggered, "finished": self.finished}
         if self.skipped:
             out["skipped"] = self.skipped
-        if self.behavior is not None and self.behavior.outcome:
-            out["outcome"] = self.behavior.outcome
+        if self.behavior is not None:
+            if self.behavior.outcome:
+                out["outcome"] = self.behavior.outcome
+            out["actors"] = sorted(self.behavior.destroyed + self.behavior.actors)
         return out
 
 

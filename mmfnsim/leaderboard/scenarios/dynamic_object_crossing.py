@@ -121,8 +121,7 @@ class DynamicObjectCrossing(ScenarioBehavior):
                         and (self.walked > self.width or tick.odometer - self.ego0 > EGO_PASS)):
                 self._walk(0.0)
                 for aid in (self.walker, self.prop):
-                    self.s.world.destroy(aid)
-                self.actors = [a for a in self.actors if a not in (self.walker, self.prop)]
+                    self.destroy_actor(aid)
                 self.phase, self.end0 = "end", tick.odometer
         return self.phase == "end" and tick.odometer - self.end0 > END_DRIVE
 

@@ -132,11 +132,6 @@ class ManeuverOppositeDirection(ScenarioBehavior):
                                            avoid_collision=True))
         return aid
 
-    def _remove(self, aid: int) -> None:
-        self.s.world.destroy(aid)
-        if aid in self.actors:
-            self.actors.remove(aid)
-
     def _push_aside(self, w, now: float) -> None:
         """Remove a barrier the ego keeps pressing on (it would have been shoved out of the lane)."""
         touching = {e.other_id for e in w.collision_events[self._events_seen:]
@@ -147,7 +142,7 @@ class ManeuverOppositeDirection(ScenarioBehavior):
                 self._contact_since.pop(aid, None)
             elif now - self._contact_since.setdefault(aid, now) >= PUSHED_ASIDE:
                 self.barriers.remove(aid)
-                self._remove(aid)
+                self.destroy_actor(aid)
 
     def tick(self, tick: ScenarioTick) -> bool:
         if self.outcome is not None:
@@ -171,11 +166,11 @@ class ManeuverOppositeDirection(ScenarioBehavior):
                 if aid == self.s.ego_id or info is None:
                     continue
                 if aid in self.actors or info.role == "npc":
-                    self._remove(aid)
+                    self.destroy_actor(aid)
         for f in self.followers:
             row = row_of(snap, f.id)
             if row is not None and self.clocks[f.id].update(speed_of(snap, row), tick.game_time) > STUCK:
-                self._remove(f.id)
+                self.destroy_actor(f.id)
         self.followers = [f for f in self.followers if f.id in w.actors]
         for f in self.followers:
             f.step(snap)

@@ -90,8 +90,7 @@ class OtherLeadingVehicle(ScenarioBehavior):
         ego = snap.index_of(self.s.ego_id)
         stuck = self.clocks[aid].update(speed_of(snap, row), now) > STUCK
         if stuck or follower.ended or behind(snap, ego, snap.position[row, :2], PASSED):
-            w.destroy(aid)
-            self.actors.remove(aid)
+            self.destroy_actor(aid)
             return False
         return True
 

@@ -109,8 +109,7 @@ class VehicleTurningRoute(ScenarioBehavior):
         self.phase, self.t0 = "wait", tick.game_time
 
     def _remove(self, why: str | None = None) -> bool:
-        self.s.world.destroy(self.cyclist)
-        self.actors.remove(self.cyclist)
+        self.destroy_actor(self.cyclist)
         self.outcome = why
         return True
 
