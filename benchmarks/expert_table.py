@@ -6,13 +6,15 @@
 Evaluates ``expert-auto`` and ``expert-mmfn`` with background traffic and all scenarios for each
 seed (checkpoints in benchmarks/results/expert_table/, resumable), then writes per town and overall
 DS, RC and infractions per km (mean ± std over the seeds) as Markdown, followed by every
-infraction and every failed route so that each can be explained.
+infraction and every failed route, each attributed to the scenario whose actor it involved (or to
+background traffic), with the hand-written explanations of ``--notes`` between them.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import statistics
 import sys
 from collections import defaultdict
@@ -51,6 +53,18 @@ def run_expert(expert: str, seed: int, args) -> Path:
     return checkpoint
 
 
+def infraction_actor(record, message: str) -> str:
+    """Who an infraction involved: the scenario that spawned the other actor, or background traffic."""
+    m = re.search(r" id=(\d+)", message)
+    if m is None:
+        return "–"
+    aid = int(m.group(1))
+    for sc in record.meta.get("scenarios", []):
+        if aid in sc.get("actors", []):
+            return f"{sc['type']} actor"
+    return "map object" if aid == 0 else "background"
+
+
 def town_stats(records) -> dict:
     """DS, RC means over routes and total infractions / km driven."""
     km = km_driven(records)
@@ -75,11 +89,14 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default=str(ROOT / "docs" / "results" / "expert_table.md"))
+    ap.add_argument("--notes", default=str(ROOT / "docs" / "results" / "expert_notes.md"),
+                    help="Hand-written explanations, inserted before the list of infractions.")
     ap.add_argument("--paper", action="store_true", help="Add the paper's Table I (for the CARLA towns).")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args()
     per = defaultdict(lambda: defaultdict(list))      # (expert, town) -> metric -> [per seed]
     lines_inf, lines_fail = [], []
+    causes: dict[tuple[str, str, str], int] = defaultdict(int)      # (expert, key, actor) -> count
     towns: list[str] = []
     for expert in EXPERTS:
         for seed in args.seeds:
@@ -92,7 +109,9 @@ def main() -> None:
                     towns.append(town)
                 for key in INFRACTION_KEYS:
                     for msg in r.infractions[key]:
-                        lines_inf.append(f"| {expert} | {seed} | {r.route_id} ({town}) | {key} | {msg} |")
+                        who = infraction_actor(r, msg)
+                        causes[(expert, key, who)] += 1
+                        lines_inf.append(f"| {expert} | {seed} | {r.route_id} ({town}) | {key} | {who} | {msg} |")
                 if r.status != "Completed":
                     lines_fail.append(f"| {expert} | {seed} | {r.route_id} ({town}) | {r.status} | "
                                       f"{r.route_completion:.1f} |")
@@ -120,8 +139,15 @@ def main() -> None:
     out += ["", "## Routes that did not complete", "", "| expert | seed | route | status | RC |",
             "|---|---|---|---|---|"]
     out += lines_fail or ["| – | – | – | none | – |"]
-    out += ["", "## Every infraction", "", "| expert | seed | route | key | message |", "|---|---|---|---|---|"]
-    out += lines_inf or ["| – | – | – | none | – |"]
+    out += ["", "## Infractions by kind and actor (all seeds)", "", "| expert | key | actor | count |",
+            "|---|---|---|---|"]
+    out += [f"| {e} | {k} | {w} | {n} |" for (e, k, w), n in sorted(causes.items())] or ["| – | – | – | 0 |"]
+    notes = Path(args.notes)
+    if notes.exists():
+        out += ["", notes.read_text().strip()]
+    out += ["", "## Every infraction", "", "| expert | seed | route | key | actor | message |",
+            "|---|---|---|---|---|---|"]
+    out += lines_inf or ["| – | – | – | none | – | – |"]
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text("\n".join(out) + "\n")
     summary = {f"{e}|{t}": v for (e, t), v in per.items()}
