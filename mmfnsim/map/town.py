@@ -404,6 +404,19 @@ class Town:
         """True where a point lies within a lane of ``lane_type``."""
         return self.get_waypoints(xy, lane_type).inside
 
+    def lane_distance_bound(self, x: float, y: float, lane_type: int) -> float:
+        """A lower bound of the planar distance from (x, y) to every centre line of ``lane_type``
+        (inf without such lanes): the nearest sample point's distance less half the longest segment."""
+        key = ("bound", int(lane_type))
+        if key not in self._indexes:
+            lanes = np.flatnonzero((self.lanes.type & int(lane_type)) != 0)
+            pts = np.concatenate([self.lane_points(int(k))[:, :2] for k in lanes]) if len(lanes) else None
+            half = max((float(np.hypot(*np.diff(self.lane_points(int(k))[:, :2], axis=0).T).max(initial=0.0))
+                        for k in lanes), default=0.0) / 2
+            self._indexes[key] = (None if pts is None else cKDTree(pts), half)
+        tree, half = self._indexes[key]
+        return math.inf if tree is None else float(tree.query((x, y))[0]) - half
+
     def distance_to_lane(self, xy, lane_type: int = LaneType.DRIVING) -> np.ndarray:
         """Distance from each point to the centre line of the nearest lane of ``lane_type``."""
         return self.get_waypoints(xy, lane_type).distance

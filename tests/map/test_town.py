@@ -37,6 +37,17 @@ def test_projection_and_on_road(t_town: Town):
     assert batch.lateral[0] == pytest.approx(0.75, abs=1e-9)   # left of the east-bound lane centre
 
 
+@pytest.mark.parametrize("lane_type", [LaneType.DRIVING, LaneType.SIDEWALK])
+def test_lane_distance_bound_never_exceeds_the_distance(t_town: Town, lane_type):
+    rng = np.random.default_rng(3)
+    xy = rng.uniform(-60.0, 60.0, (300, 2))
+    exact = t_town.get_waypoints(xy, lane_type).distance
+    bound = np.array([t_town.lane_distance_bound(x, y, lane_type) for x, y in xy])
+    assert np.all(bound <= exact + 1e-9)
+    assert np.median(exact - bound) < 1.5                   # and it is close enough to skip queries
+    assert t_town.lane_distance_bound(0.0, 0.0, LaneType.PARKING) == math.inf   # no parking lanes
+
+
 def test_next_branches_through_junction(t_town: Town):
     wp = t_town.get_waypoint(-5.0, -1.75)
     branches = sorted(wp.next(10.0), key=lambda w: w.road_id)

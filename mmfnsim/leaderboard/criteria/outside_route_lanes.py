@@ -75,7 +75,8 @@ class OutsideRouteLanesTest(Criterion):
     def _check_outside(self, loc: np.ndarray, driving) -> None:
         d_drive = math.dist(loc, (driving.x[0], driving.y[0], driving.z[0]))
         width = float(driving.lane_width[0])
-        if self._has_parking:
+        # a parking lane counts only when nearer than the driving lane (the bound skips most queries)
+        if self._has_parking and self.town.lane_distance_bound(loc[0], loc[1], LaneType.PARKING) <= d_drive:
             park = self.town.get_waypoints(loc[None, :2], LaneType.PARKING, z=[loc[2]])
             d_park = math.dist(loc, (park.x[0], park.y[0], park.z[0]))
             if d_drive >= d_park:
