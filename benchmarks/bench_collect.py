@@ -116,7 +116,7 @@ def main() -> None:
     settings = CollectSettings(expert=args.expert, seed=0, max_ticks=args.ticks,
                                scenarios=str(scen_dir) if scenarios else None)
     town_path = str(resolve_town_path(route.town))
-    town = C.load_town(town_path)
+    town = Town.shared(town_path)
     C.rough_lanes(town)
     C.static_scene_from_town(town)                  # per-town set-up, once per worker: not timed
     run = RouteRun(0, 0, route, town_path, tuple(scenarios.get(route.town, ())), settings.run_options())

@@ -46,8 +46,11 @@ def run_expert(expert: str, seed: int, args) -> Path:
     cfg = EvalConfig(routes=args.routes, agent=expert, checkpoint=str(checkpoint), builtins=builtin_agents(),
                      scenarios=None if scenarios == "none" else scenarios, maps_dir=args.maps, workers=args.workers,
                      resume=checkpoint.exists(), route_ids=tuple(args.route_id), options=RunOptions(seed=seed))
-    done = checkpoint.exists() and len(read_checkpoint(checkpoint).records) == (
-        read_checkpoint(checkpoint).progress or [0, -1])[1]
+    if checkpoint.exists():
+        ck = read_checkpoint(checkpoint)
+        done = len(ck.records) == (ck.progress or [0, -1])[1]
+    else:
+        done = False
     if not done:
         evaluate(cfg, show_progress=not args.quiet)
     return checkpoint

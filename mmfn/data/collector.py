@@ -294,16 +294,6 @@ def make_recording_agent(expert_cls, make_recorder: Callable[[object], RouteReco
 
 
 # -- one route --------------------------------------------------------------------------------
-_TOWNS: dict[str, Town] = {}
-
-
-def load_town(path: str) -> Town:
-    """Towns by path, once per process (their rough lanes and static scenes are memoised on them)."""
-    if path not in _TOWNS:
-        _TOWNS[path] = Town.load(path)
-    return _TOWNS[path]
-
-
 def collect_route(job: RouteJob, out_dir: str | Path, settings: CollectSettings,
                   progress: Callable[[dict], None] | None = None) -> dict:
     """Drive one route and write its folder; returns the route summary (also ``route.json``).
@@ -316,7 +306,7 @@ def collect_route(job: RouteJob, out_dir: str | Path, settings: CollectSettings,
         shutil.rmtree(route_dir)
     for folder in F.FOLDERS:
         (route_dir / folder).mkdir(parents=True, exist_ok=True)
-    town = load_town(job.run.town_path)
+    town = Town.shared(job.run.town_path)
     F.write_atomic(route_dir / "opendrive.xodr.gz", gzip.compress(town.xodr.encode(), 6, mtime=0))
     holder: dict[str, RouteRecorder] = {}
 

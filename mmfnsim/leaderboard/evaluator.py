@@ -80,15 +80,6 @@ def plan_runs(cfg: EvalConfig) -> list[RouteRun]:
     return runs
 
 
-_TOWNS: dict[str, Town] = {}
-
-
-def _town(path: str) -> Town:
-    if path not in _TOWNS:
-        _TOWNS[path] = Town.load(path)
-    return _TOWNS[path]
-
-
 def _failed_record(run: RouteRun, crash: str, wall: float) -> RouteRecord:
     meta = {"route_length": route_length(run.route.keypoints), "duration_game": 0.0, "duration_system": wall,
             "town": run.route.town, "repetition": run.repetition, "seed": run.options.seed}
@@ -106,7 +97,7 @@ def run_one(run: RouteRun, agent: str, builtins: dict[str, str], log_path: str |
         lines.append(f"route {run.route.id}: {err}")
         return _failed_record(run, "Agent couldn't be set up", time.perf_counter() - t0), [], lines
     try:
-        record, icons = run.run(agent_class, _town(run.town_path), lines.append, progress)
+        record, icons = run.run(agent_class, Town.shared(run.town_path), lines.append, progress)
         return record, icons, lines
     except MmfnError as err:
         lines.append(f"route {run.route.id}: {err}")

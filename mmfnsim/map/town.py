@@ -95,6 +95,9 @@ class WaypointBatch:
     inside: np.ndarray             # the point lies within the lane's width
 
 
+_SHARED: dict[str, Town] = {}
+
+
 class Town:
     """A town built from an OpenDRIVE file (see docs/architecture.md for the API)."""
 
@@ -130,6 +133,15 @@ class Town:
         """A shipped town by name, a name found in ``maps_dir``, or a path to an ``.xodr`` file."""
         path = resolve_town_path(town, maps_dir)
         return cls.from_file(path, use_cache=use_cache)
+
+    @classmethod
+    def shared(cls, path: str | Path) -> Town:
+        """One Town per path and process, so that evaluation and collection workers reuse a town
+        (and what sensors and the traffic manager memoise on it) across routes."""
+        key = str(path)
+        if key not in _SHARED:
+            _SHARED[key] = cls.load(key)
+        return _SHARED[key]
 
     @classmethod
     def from_file(cls, path: str | Path, use_cache: bool = True) -> Town:

@@ -14,7 +14,7 @@ from mmfnsim.leaderboard.scenario_matching import MatchedScenario
 
 if TYPE_CHECKING:
     from mmfnsim.leaderboard.dense_route import DenseRoute
-    from mmfnsim.map import Town
+    from mmfnsim.map import Town, Waypoint
     from mmfnsim.world.control import VehicleControl
     from mmfnsim.world.snapshot import Snapshot
     from mmfnsim.world.world import World
@@ -40,6 +40,11 @@ class ScenarioSetup:
         x, y, z, yaw = self.match.event.trigger
         ix, iy, iz = carla_to_internal(x, y, z)
         return float(ix), float(iy), float(iz), float(carla_yaw_to_internal(yaw))
+
+    def trigger_waypoint(self) -> Waypoint:
+        """The driving-lane waypoint at the trigger, where every behaviour places its actors from."""
+        x, y, _, _ = self.trigger
+        return self.town.get_waypoint(x, y)
 
 
 @dataclass(frozen=True)

@@ -40,8 +40,7 @@ NOISE_END_DRIVE = 110.0
 class ControlLoss(ScenarioBehavior):
     def setup(self) -> None:
         s = self.s
-        tx, ty, _, _ = s.trigger
-        ref = s.town.get_waypoint(tx, ty)
+        ref = s.trigger_waypoint()
         self.debris: list[np.ndarray] = []
         for d in DEBRIS_DISTANCES:
             wp, _ = advance(ref, d)

@@ -49,8 +49,8 @@ CROSS_SLACK = 5.0          # s beyond the walk's duration after which a held wal
 class DynamicObjectCrossing(ScenarioBehavior):
     def setup(self) -> None:
         s = self.s
-        tx, ty, tz, _ = s.trigger
-        ref = s.town.get_waypoint(tx, ty)
+        tz = s.trigger[2]
+        ref = s.trigger_waypoint()
         wp, steps, taken = step_right(ref, lambda shoulder: shoulder.lane_width > 2.0)
         n, start = 1 + steps, START_DISTANCE + LANE_STEP * taken
         self.n = n

@@ -52,8 +52,7 @@ RETRY = 10.0               # s after the trigger during which a blocked spawn is
 @register("Scenario2")
 class FollowLeadingVehicle(ScenarioBehavior):
     def setup(self) -> None:
-        tx, ty, _, _ = self.s.trigger
-        self.ref = self.s.town.get_waypoint(tx, ty)
+        self.ref = self.s.trigger_waypoint()
         self.start, _ = advance(self.ref, LEADER_DISTANCE)
         self.leader: int | None = None
         self.phase = "idle"

@@ -81,8 +81,7 @@ def placement(ref: Waypoint) -> tuple[list[tuple[float, float, float]], Waypoint
 class ManeuverOppositeDirection(ScenarioBehavior):
     def setup(self) -> None:
         s = self.s
-        tx, ty, _, _ = s.trigger
-        self.ref = ref = s.town.get_waypoint(tx, ty)
+        self.ref = ref = s.trigger_waypoint()
         self.barrier_poses, car_wp = placement(ref)
         for x, y, h in self.barrier_poses:
             if map_blocked(s.town, BARRIER, x, y, h):

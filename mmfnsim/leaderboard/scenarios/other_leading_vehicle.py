@@ -48,8 +48,7 @@ END_TIME = 30.0            # s after the trigger
 class OtherLeadingVehicle(ScenarioBehavior):
     def setup(self) -> None:
         s = self.s
-        tx, ty, _, _ = s.trigger
-        ref = s.town.get_waypoint(tx, ty)
+        ref = s.trigger_waypoint()
         lead_wp, _ = advance(ref, LEADER_DISTANCE)
         other_wp, _ = advance(ref, OTHER_DISTANCE)
         other_wp = other_wp.get_left_lane()

@@ -84,7 +84,7 @@ class VehicleTurningRoute(ScenarioBehavior):
     def setup(self) -> None:
         s = self.s
         tx, ty, tz, _ = s.trigger
-        ref = s.town.get_waypoint(tx, ty)
+        ref = s.trigger_waypoint()
         idx = after_turn_index(s.route, np.array([tx, ty, tz]))
         p = s.route.positions[idx]
         wp = s.town.get_waypoint(float(p[0]), float(p[1]))
