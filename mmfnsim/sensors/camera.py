@@ -4,9 +4,9 @@ Pinhole model as CARLA: ``f = W / (2 tan(fov / 2))``, principal point ``(W / 2, 
 ``(x forward, y right, z up)`` in the camera frame lands at ``u = W/2 + f y / x``, ``v = H/2 - f z / x``.
 A frame is: sky (gradient, clouds that turn with the heading, sun glow) -> ground (the shared
 :class:`GroundTexture` remapped through per-pixel ground rays, lit, wet darkening, puddles and
-Fresnel reflections of the sky and of mirrored objects, fog by distance) -> contact and sun shadows ->
-prisms in painter's order (:mod:`drawlist`) -> rain streaks -> lens vignette.  Output uint8 H x W x 4
-BGRA (alpha 255), as the leaderboard hands it to ``run_step``.
+Fresnel reflections of the sky and of the draw list's mirrored side faces, fog by distance) ->
+contact and sun shadows -> prisms in painter's order (:mod:`drawlist`) -> rain streaks -> lens
+vignette.  Output uint8 H x W x 4 BGRA (alpha 255), as the leaderboard hands it to ``run_step``.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ class CameraConfig:
     render_range: float = 150.0   # m, objects farther away are not drawn
     decal_range: float = 60.0     # m, windows / lights / wheels closer than this (x2.5 for windows)
     shadow_range: float = 70.0    # m
-    reflection_range: float = 30.0  # m, objects mirrored in wet ground
+    reflection_range: float = 30.0  # m, side faces mirrored in wet ground
     near: float = 0.05            # m
     shadows: bool = True
     reflections: bool = True
@@ -178,22 +178,19 @@ class CameraSensor:
         self._sky(img, wc, pose, ego_yaw)
         prisms = gather_prisms(scene, snapshot, pose.origin, cfg.render_range,
                                exclude_ids=(int(snapshot.ids[ego_row]),), boxes=boxes)
+        wet = cfg.reflections and L.wet > 0.15
+        dl = build_drawlist(scene, snapshot, prisms, pose, m, L, cfg.render_range, cfg.decal_range, cfg.near,
+                            mirror_range=cfg.reflection_range if wet else 0.0)
         refl = None
-        if cfg.reflections and L.wet > 0.15:
-            near = gather_prisms(scene, snapshot, pose.origin, cfg.reflection_range,
-                                 exclude_ids=(int(snapshot.ids[ego_row]),), boxes=boxes)
-            dl = build_drawlist(scene, snapshot, near, pose, m, L, cfg.reflection_range, 0.0, cfg.near,
-                                mirror=True)
-            if dl.polys:
-                refl = np.empty((m.height, m.width, 3), np.uint8)
-                refl[self._g0:] = wc.refl
-                _draw(refl, dl)
-                refl = refl[self._g0:]
+        if dl.mirror is not None and dl.mirror.polys:
+            refl = np.empty((m.height, m.width, 3), np.uint8)
+            refl[self._g0:] = wc.refl
+            _draw(refl, dl.mirror)
+            refl = refl[self._g0:]
         maps = self._ground_maps(scene, snapshot, ego_row)
         shade = self._shadows(scene, prisms, pose, L, maps) if cfg.shadows else None
         self._ground_pass(img, wc, maps, refl, shade)
-        _draw(img, build_drawlist(scene, snapshot, prisms, pose, m, L, cfg.render_range, cfg.decal_range,
-                                  cfg.near))
+        _draw(img, dl)
         if cfg.rain_streaks and L.rain > 0.02:
             self._rain(img, L)
         if cfg.lens_circle:

@@ -42,6 +42,7 @@ class DrawList:
     colors: list
     n_nodes: int = 0
     groups: list = None  # polygons of one face's decals share a group (they never overlap)
+    mirror: DrawList | None = None  # side faces reflected in the ground (``build_drawlist(mirror_range=)``)
 
 
 def clip_near(poly: np.ndarray, near: float) -> np.ndarray | None:
@@ -313,16 +314,15 @@ def _shade_side(albedo, normal_xy, light: Lighting):
 
 def build_drawlist(scene: StaticScene, snapshot: Snapshot, prisms: PrismSet, pose: SensorPose, model,
                    light: Lighting, render_range: float = 150.0, decal_range: float = 60.0,
-                   near: float = 0.05, mirror: bool = False) -> DrawList:
+                   near: float = 0.05, mirror_range: float = 0.0) -> DrawList:
     """Shaded polygons (image coordinates x 2**SHIFT, int32) of every visible prism, in painter's order.
 
-    With ``mirror`` the camera is reflected in the ground plane (for wet-road reflections).
+    With ``mirror_range`` > 0 the list also carries ``mirror``: the side faces nearer than that,
+    reflected in the ground plane (for wet roads), in the same order (mirroring keeps the 2D
+    visibility order; roofs and ground-level undersides are never seen in the mirror).
     """
     cam = pose.origin
     rot = pose.rotation
-    if mirror:
-        cam = np.array([cam[0], cam[1], 2 * pose.ground_z - cam[2]])
-        rot = rot * np.array([1.0, 1.0, -1.0])[:, None]
     if prisms.n == 0:
         return DrawList([], [])
     # horizontal frustum cull (conservative: +10 degrees)
@@ -339,12 +339,8 @@ def build_drawlist(scene: StaticScene, snapshot: Snapshot, prisms: PrismSet, pos
     right = np.logical_and.reduceat(-yl > xf * t + 0.5, st)
     nodes = np.flatnonzero(~(behind | left | right))
     yaw = math.atan2(fwd[1], fwd[0])
-    if mirror:  # reflections are blended and blurred by the water: distance order is enough
-        c = prisms.edge_a[prisms.edge_start[nodes]]
-        order = nodes[np.argsort(-np.hypot(c[:, 0] - cam[0], c[:, 1] - cam[1]), kind="stable")].tolist()
-    else:
-        order = painter_order(prisms, nodes, cam, yaw, half_fov, render_range, max(32, model.width // 4),
-                              cam_z=float(cam[2]), ground_z=pose.ground_z)
+    order = painter_order(prisms, nodes, cam, yaw, half_fov, render_range, max(32, model.width // 4),
+                          cam_z=float(cam[2]), ground_z=pose.ground_z)
     rank = np.zeros(prisms.n, np.int64)
     rank[order] = np.arange(len(order))
     parts = _parts(scene, snapshot, prisms, np.asarray(order, np.int64))
@@ -375,6 +371,12 @@ def build_drawlist(scene: StaticScene, snapshot: Snapshot, prisms: PrismSet, pos
     keys_f = np.stack([rank[parts.node[fo]], parts.order[fo], np.zeros_like(fo), local[f]], 1)
     dist_face = np.linalg.norm(quads.mean(1) - cam, axis=1)
     batches = [(keys_f, quads, col, dist_face)]
+    mirrored = None
+    if mirror_range > 0:
+        m = np.flatnonzero(dist_face < mirror_range)
+        q = quads[m].copy()
+        q[..., 2] = 2 * pose.ground_z - q[..., 2]
+        mirrored = _rasterise([(keys_f[m], q, col[m], dist_face[m])], cam, rot, model, light, near, len(order))
 
     # ---- roofs (camera above) and undersides (camera below), grouped by vertex count
     roof = cam[2] > parts.z1 + 1e-3
@@ -396,11 +398,20 @@ def build_drawlist(scene: StaticScene, snapshot: Snapshot, prisms: PrismSet, pos
     if decal_range > 0:
         batches.extend(_decals(parts, f, fo, local, va, vb, nrm, z0, z1, col, dist_f, keys_f, light, snapshot,
                                decal_range, dist_face))
+    out = _rasterise(batches, cam, rot, model, light, near, len(order))
+    out.mirror = mirrored
+    return out
 
-    # ---- flatten every polygon, then camera transform, fog, near clip, projection, image clip
+
+def _rasterise(batches, cam, rot, model, light: Lighting, near: float, n_nodes: int) -> DrawList:
+    """Batches of (keys, world polygons, BGR, fog distance or None) -> a sorted, projected DrawList.
+
+    Colours get fog by distance; polygons are clipped to the near plane, projected, clipped to the
+    image where they reach far outside it, and sorted by key (node rank, part, layer, face).
+    """
     batches = [b for b in batches if len(b[1])]
     if not batches:
-        return DrawList([], [], len(order))
+        return DrawList([], [], n_nodes)
     keys = np.concatenate([b[0] for b in batches])
     counts = np.concatenate([np.full(len(b[1]), b[1].shape[1], np.int64) for b in batches])
     verts = np.concatenate([b[1].reshape(-1, 3) for b in batches])
@@ -433,7 +444,7 @@ def build_drawlist(scene: StaticScene, snapshot: Snapshot, prisms: PrismSet, pos
         counts = np.concatenate([counts[near_ok], fcounts])
         keys, cols = keys[keep_idx], cols[keep_idx]
     if len(counts) == 0:
-        return DrawList([], [], len(order))
+        return DrawList([], [], n_nodes)
     ints = np.rint((uv - 0.5) * float(1 << SHIFT)).astype(np.int32)
     ends = np.cumsum(counts)
     srt = np.lexsort((keys[:, 3], keys[:, 2], keys[:, 1], keys[:, 0]))
@@ -441,7 +452,7 @@ def build_drawlist(scene: StaticScene, snapshot: Snapshot, prisms: PrismSet, pos
     new = np.concatenate([[True], (ks[1:] != ks[:-1]).any(1)])
     groups = np.cumsum(new).tolist()
     polys = [ints[b - n:b] for b, n in zip(ends[srt].tolist(), counts[srt].tolist())]
-    return DrawList(polys, cols[srt].tolist(), len(order), groups)
+    return DrawList(polys, cols[srt].tolist(), n_nodes, groups)
 
 
 def _quad_on_face(a, u, n, s0, s1, z0, z1, out=0.02):

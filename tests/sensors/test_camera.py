@@ -117,9 +117,22 @@ def test_traffic_light_shows_its_state(state, channel):
     assert patch[channel] > patch[others].max() + 60
 
 
-def test_mirror_reflections_and_rain_do_not_break_geometry():
+def test_wet_ground_mirrors_a_car_below_its_base():
     sc = road_scene()
-    snap = make_snapshot(ActorBox(0, 0), [ActorBox(20, 0)])
-    for w in ("WetNoon", "HardRainSunset", "SoftRainNoon"):
-        img = camera().render(sc, snap, 0, w)
-        assert img.shape == (300, 400, 4)
+    snap = make_snapshot(ActorBox(0, 0), [ActorBox(16.3, 0)])  # rear face 12.55 m from the camera, 1.5 m tall
+
+    def render(reflections):
+        cfg = CameraConfig(shadows=False, rain_streaks=False, reflections=reflections)
+        return camera(config=cfg).render(sc, snap, 0, "WetNoon")[..., :3].astype(int)
+
+    diff = render(True) - render(False)
+    f = MODEL.f
+    base, top = 150 + f * 2.3 / 12.55, 150 + f * 0.8 / 12.55  # rows of the rear face's bottom and top edges
+    end = 2 * base - top                                        # the mirror image ends here
+    cols = slice(185, 216)                                      # inside the car's 2.1 m width
+    assert (diff[: int(base) - 1] == 0).all()                   # nothing changes above the base
+    assert diff[int(base) + 2:int(end) - 1, cols].mean() < -3   # the dark car replaces the bright sky
+    assert (diff[int(end) + 2:, cols] == 0).all()
+    assert (diff[:, :150] == 0).all() and (diff[:, 250:] == 0).all()
+    for w in ("HardRainSunset", "SoftRainNoon"):
+        assert camera().render(sc, snap, 0, w).shape == (300, 400, 4)
