@@ -120,12 +120,13 @@ class World:
         self.fleet = Fleet()
         self.walkers = WalkerManager()
         self._props: dict[int, tuple[float, float, float, float, tuple[float, float, float]]] = {}
-        self._prop_cache = None
+        self._prop_cache = self._prop_rows = None
         self._lights_changed = False
         self._lights_version = -1
         self.physics = PhysicsSpace() if physics else None
         self.collision_events: list[CollisionEvent] = []
         self._snapshot_cache: Snapshot | None = None
+        self._snapshot_layout = None  # (raw ids, sort order, sorted ids, type ids, kinds) while no actor comes or goes
         self._npc_contacts: set[tuple[int, int]] = set()
         self._hasher = hashlib.sha256()
         self.library = bps.BlueprintLibrary()
@@ -204,7 +205,7 @@ class World:
         aid = self._new_id()
         zz = self._ground_z(x, y) if z is None else float(z)
         self._props[aid] = (float(x), float(y), zz, float(yaw), tuple(bp.extent))
-        self._prop_cache = None
+        self._prop_cache = self._prop_rows = None
         self._hasher.update(np.array([aid, x, y, zz, yaw], np.float64).tobytes())
         if self.physics is not None and bp.collides:
             self.physics.add_static_box(aid, bp.type_id, x, y, yaw, bp.extent[0], bp.extent[1])
@@ -225,7 +226,7 @@ class World:
             self.walkers.remove(actor_id)
         else:
             self._props.pop(actor_id, None)
-            self._prop_cache = None
+            self._prop_cache = self._prop_rows = None
             if self.physics is not None:
                 self.physics.remove_static(actor_id)
         if self.physics is not None:
@@ -360,7 +361,7 @@ class World:
         else:
             ox, oy, oz, oyaw, ext = self._props[actor_id]
             self._props[actor_id] = (x, y, oz if z is None else z, yaw, ext)
-            self._prop_cache = None
+            self._prop_cache = self._prop_rows = None
             if self.physics is not None and info.blueprint.collides:
                 self.physics.remove_static(actor_id)
                 self.physics.add_static_box(actor_id, info.type_id, x, y, yaw, ext[0], ext[1])
@@ -559,14 +560,20 @@ class World:
             out.append((w.ids, w.type_ids, ActorKind.WALKER, w.x, w.y, w.z, w.yaw, w.vx, w.vy, w.ax, w.ay,
                         z0, w.extent))
         if props and self._props:
+            out.append(self._prop_group())
+        return out
+
+    def _prop_group(self):
+        """The props' row of :meth:`_groups` (rebuilt only when a prop is spawned, moved or destroyed)."""
+        if self._prop_rows is None:
             pids = np.array(list(self._props), np.int64)
             vals = list(self._props.values())
             arr = np.array([v[:4] for v in vals], float).reshape(-1, 4)
             ext = np.array([v[4] for v in vals], float).reshape(-1, 3)
             z0 = np.zeros(len(pids))
-            out.append((pids, [self.actors[int(a)].type_id for a in pids], ActorKind.PROP, arr[:, 0],
-                        arr[:, 1], arr[:, 2], arr[:, 3], z0, z0, z0, z0, z0, ext))
-        return out
+            self._prop_rows = (pids, [self.actors[int(a)].type_id for a in pids], ActorKind.PROP, arr[:, 0],
+                               arr[:, 1], arr[:, 2], arr[:, 3], z0, z0, z0, z0, z0, ext)
+        return self._prop_rows
 
     @property
     def ego_id(self) -> int:
@@ -598,23 +605,25 @@ class World:
     def _build_snapshot(self) -> Snapshot:
         groups = self._groups()
         if groups:
-            ids = np.concatenate([g[0] for g in groups]).astype(np.int64)
-            order = np.argsort(ids, kind="stable")
-            type_ids = [t for g in groups for t in g[1]]
-            kinds = np.concatenate([np.full(len(g[0]), int(g[2]), np.int8) for g in groups])
-
-            def cat(*cols):
-                return np.stack([np.concatenate([g[c] for g in groups]) for c in cols], axis=1)[order]
-
-            position = cat(3, 4, 5)
-            yaw = np.concatenate([g[6] for g in groups])[order]
-            zeros = np.zeros(len(ids))
-            velocity = np.column_stack([cat(7, 8), zeros])
-            acceleration = np.column_stack([cat(9, 10), zeros])
-            angular = np.column_stack([zeros, zeros, np.concatenate([g[11] for g in groups])[order]])
+            raw = np.concatenate([g[0] for g in groups]).astype(np.int64)
+            lay = self._snapshot_layout
+            if lay is None or not np.array_equal(lay[0], raw):   # actors came or went: sort them anew
+                order = np.argsort(raw, kind="stable")
+                type_ids = [t for g in groups for t in g[1]]
+                kinds = np.concatenate([np.full(len(g[0]), int(g[2]), np.int8) for g in groups])[order]
+                ids = raw[order]
+                for a in (ids, kinds):
+                    a.setflags(write=False)
+                lay = self._snapshot_layout = (raw, order, ids, tuple(type_ids[i] for i in order), kinds)
+            _, order, ids, type_ids, kinds = lay
+            state = np.concatenate([np.column_stack(g[3:12]) for g in groups])[order]  # x y z yaw vx vy ax ay wz
+            position = np.ascontiguousarray(state[:, 0:3])
+            yaw = np.ascontiguousarray(state[:, 3])
+            zeros = np.zeros((len(ids), 1))
+            velocity = np.hstack([state[:, 4:6], zeros])
+            acceleration = np.hstack([state[:, 6:8], zeros])
+            angular = np.hstack([zeros, zeros, state[:, 8:9]])
             extent = np.concatenate([g[12] for g in groups])[order]
-            ids, kinds = ids[order], kinds[order]
-            type_ids = tuple(type_ids[i] for i in order)
         else:
             ids = np.zeros(0, np.int64)
             kinds = np.zeros(0, np.int8)
