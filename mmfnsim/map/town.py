@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import time
+from bisect import bisect_left
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -183,29 +184,25 @@ class Town:
     # -- waypoints --------------------------------------------------------------------------
     def waypoint_at(self, lane: int, along: float) -> Waypoint:
         """The waypoint of lane ``lane`` at ``along`` metres (road s) from its start."""
-        st, n = int(self.lanes.start[lane]), int(self.lanes.count[lane])
-        along = min(max(along, 0.0), float(self.lanes.length[lane]))
-        al = self.along[st:st + n]
+        px, py, pz, width, al, _, _ = self._py
+        heading, road_s, start, count, length, lane_change, lmark, rmark = self._py_lanes
+        st, n = start[lane], count[lane]
+        along = min(max(along, 0.0), length[lane])
         if n == 1:
             j, f = st, 0.0
-            p0 = p1 = self.points[st]
         else:
-            k = min(max(int(np.searchsorted(al, along)), 1), n - 1)
-            span = al[k] - al[k - 1]
-            f = (along - al[k - 1]) / span if span > 0 else 0.0
+            k = min(max(bisect_left(al, along, st, st + n) - st, 1), n - 1)
+            span = al[st + k] - al[st + k - 1]
+            f = (along - al[st + k - 1]) / span if span > 0 else 0.0
             j = st + k - 1
-            p0, p1 = self.points[j], self.points[j + 1]
-        p = p0 + (p1 - p0) * f
+        j1 = j + 1 if n > 1 else j
         jj = j if f < 0.5 or n == 1 else j + 1
-        h0 = self.heading[j]
-        h1 = self.heading[j + 1] if n > 1 else h0
-        yaw = h0 + math.remainder(h1 - h0, 2 * math.pi) * f
-        a = self._a
-        return Waypoint(self, lane, along, float(p[0]), float(p[1]), float(p[2]),
-                        float(math.remainder(yaw, 2 * math.pi)),
-                        float(self.s[j] + (self.s[min(j + 1, st + n - 1)] - self.s[j]) * f),
-                        float(self.width[j] + (self.width[min(j + 1, st + n - 1)] - self.width[j]) * f),
-                        int(a["lane_change"][jj]), int(a["lmark"][jj]), int(a["rmark"][jj]))
+        h0 = heading[j]
+        yaw = h0 + math.remainder(heading[j1] - h0, 2 * math.pi) * f
+        return Waypoint(self, lane, along, px[j] + (px[j1] - px[j]) * f, py[j] + (py[j1] - py[j]) * f,
+                        pz[j] + (pz[j1] - pz[j]) * f, math.remainder(yaw, 2 * math.pi),
+                        road_s[j] + (road_s[j1] - road_s[j]) * f, width[j] + (width[j1] - width[j]) * f,
+                        lane_change[jj], lmark[jj], rmark[jj])
 
     @cached_property
     def _global_key(self) -> np.ndarray:
@@ -365,6 +362,15 @@ class Town:
         return (self.points[:, 0].tolist(), self.points[:, 1].tolist(), self.points[:, 2].tolist(),
                 self.width.tolist(), self.along.tolist(), self._lane_of_point.tolist(),
                 (self.lanes.start + self.lanes.count - 1).tolist())
+
+    @cached_property
+    def _py_lanes(self) -> tuple[list, ...]:
+        """Plain-Python per-point headings, road s, lane change and markings, and per-lane start,
+        count and length, for :meth:`waypoint_at`."""
+        a = self._a
+        return (self.heading.tolist(), self.s.tolist(), self.lanes.start.tolist(), self.lanes.count.tolist(),
+                self.lanes.length.astype(float).tolist(), np.asarray(a["lane_change"]).tolist(),
+                np.asarray(a["lmark"]).tolist(), np.asarray(a["rmark"]).tolist())
 
     def _project_one(self, x: float, y: float, lane_type: int, z: float | None, k: int = 8,
                      fallback: bool = True) -> tuple[int, float, bool]:

@@ -409,15 +409,16 @@ class TrafficManager:
             f_idx = self._f_idx_buf
             f_idx.fill(0)
             f_idx[sl[first]] = fo
-            lead_kind = np.stack([np.where(has_lead, occ_kind[lead], NPC),
-                                  np.where(f_rear[n1] < INF, occ_kind[f_idx[n1]], NPC),
-                                  np.where(f_rear[n2] < INF, occ_kind[f_idx[n2]], NPC)])
+            bound_kind = np.full((6, n), NPC)            # the kind behind each row of G (NPC: none)
+            bound_kind[0] = np.where(has_lead, occ_kind[lead], NPC)
+            bound_kind[1] = np.where(f_rear[n1] < INF, occ_kind[f_idx[n1]], NPC)
+            bound_kind[2] = np.where(f_rear[n2] < INF, occ_kind[f_idx[n2]], NPC)
+            lead_kind = bound_kind[:3]
             by_box = (lead_kind >= VEHICLE) & (lead_kind != WALKER) & (np.abs(V[:3]) < cfg.still_speed) & \
                 (G[:3] < cfg.probe_range - 8.0)
             if np.count_nonzero(by_box):
                 G[:3][by_box] = INF
-            probe_kind = self._probe(G, V, obs, okind)
-            bound_kind = np.vstack([lead_kind, np.full((1, n), NPC), probe_kind[None, :], np.full((1, n), NPC)])
+            bound_kind[4] = self._probe(G, V, obs, okind)
 
         # -- junction requests, lights, stop signs (row 5: distance to where the NPC must stop).
         # Evaluated for every NPC on even ticks and when a light changed, otherwise only for NPCs

@@ -291,17 +291,14 @@ class World:
         fl, w = self.fleet, self.walkers
         if not len(fl) and not len(w) and not self._props:
             return None
-        if self._prop_cache is None:
-            solid = [(aid, p) for aid, p in self._props.items() if self.actors[aid].blueprint.collides]
-            self._prop_cache = np.array([[p[0], p[1], p[2], p[3], p[4][0], p[4][1]] for _, p in solid],
-                                        float).reshape(-1, 6)
-        pc = self._prop_cache
-        z = np.zeros(len(pc))
-        return (np.concatenate([fl.s.x, w.x, pc[:, 0]]), np.concatenate([fl.s.y, w.y, pc[:, 1]]),
-                np.concatenate([fl.z, w.z, pc[:, 2]]), np.concatenate([fl.s.yaw, w.yaw, pc[:, 3]]),
-                np.concatenate([fl.extent[:, 0], w.extent[:, 0], pc[:, 4]]),
-                np.concatenate([fl.extent[:, 1], w.extent[:, 1], pc[:, 5]]),
-                np.concatenate([fl.vx, w.vx, z]), np.concatenate([fl.vy, w.vy, z]))
+        if self._prop_cache is None:        # (8, props): the solid props, standing still
+            solid = [p for aid, p in self._props.items() if self.actors[aid].blueprint.collides]
+            self._prop_cache = np.array([[p[0], p[1], p[2], p[3], p[4][0], p[4][1], 0.0, 0.0] for p in solid],
+                                        float).reshape(-1, 8).T.copy()
+        vehicles = np.array([fl.s.x, fl.s.y, fl.z, fl.s.yaw, fl.extent[:, 0], fl.extent[:, 1], fl.vx, fl.vy])
+        walkers = np.array([w.x, w.y, w.z, w.yaw, w.extent[:, 0], w.extent[:, 1], w.vx, w.vy])
+        rows = np.concatenate([vehicles.reshape(8, -1), walkers.reshape(8, -1), self._prop_cache], axis=1)
+        return tuple(rows)
 
     def _add_npc_body(self, aid: int, bp) -> None:
         """A kinematic pymunk body for an NPC (it enters the space only near a dynamic body)."""
