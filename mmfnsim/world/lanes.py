@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from mmfnsim.map.point_grid import PointGrid
+
 CONFLICT_RADIUS = 2.0     # m: closer centre lines than this conflict inside a junction
 A_LAT = 2.5               # m/s^2: lateral acceleration NPCs accept in curves
 KEY_GAP = 16.0            # m of unused key space between lanes in the global arc-length key
@@ -73,7 +75,7 @@ class LaneNetwork:
         self._dh = self.heading[nxt] - self.heading
         self._last_seg = self.start + self.count - 2
         self._tree = None
-        self._ztree = None
+        self._zgrid = None
         self.town_to_net = None
         self._has_side = None
         if self.town is not None:
@@ -320,11 +322,14 @@ class LaneNetwork:
         x, y = np.atleast_1d(x), np.atleast_1d(y)
         if self.town is None:
             return np.zeros(len(x))
-        if self._ztree is None:
+        if self._zgrid is None:
             self._zpts = self.town.points
-            self._ztree = cKDTree(self._zpts[:, :2])
+            self._zgrid = PointGrid(self._zpts)
         k = min(4, len(self._zpts))
-        _, i = self._ztree.query(np.column_stack([x, y]), k)
+        if len(x) == 1:
+            i = self._zgrid.query(float(x[0]), float(y[0]), k)[1]
+        else:
+            i = self._zgrid.tree.query(np.column_stack([x, y]), k)[1]
         z = self._zpts[i.reshape(len(x), k), 2]
         if prev_z is None:
             return z[:, 0].copy()

@@ -46,8 +46,12 @@ class RouteFollower(AutonomousAgent):
         route = p.route.positions[:, :2]
         hi = min(self._cur + 30, len(route))
         self._cur += int(np.argmin(np.linalg.norm(route[self._cur:hi] - pos, axis=1)))
-        ahead = np.linalg.norm(route[self._cur:] - pos, axis=1)
-        k = self._cur + int(np.argmax(ahead > LOOKAHEAD)) if (ahead > LOOKAHEAD).any() else len(route) - 1
+        k = len(route) - 1
+        for stop in (self._cur + 32, len(route)):         # the first point beyond the lookahead, near ones first
+            far = np.linalg.norm(route[self._cur:stop] - pos, axis=1) > LOOKAHEAD
+            if far.any():
+                k = self._cur + int(np.argmax(far))
+                break
         dx, dy = route[k] - pos
         alpha = math.atan2(dy, dx) - yaw
         alpha = math.atan2(math.sin(alpha), math.cos(alpha))

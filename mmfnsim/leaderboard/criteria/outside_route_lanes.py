@@ -44,6 +44,7 @@ class OutsideRouteLanesTest(Criterion):
         arrays = route_arrays(route)
         self._pos, self._fwd, self._n = arrays.positions, arrays.forward, len(arrays)
         self._has_parking = bool(np.any((town.lanes.type & int(LaneType.PARKING)) != 0))
+        self._parking_anchor = (0.0, 0.0, -math.inf)
         first = route.waypoints[0] if start is None else town.get_waypoint(*np.asarray(start, float)[:3])
         self._pre_junction, self._pre_yaw = bool(first.is_junction), float(first.yaw)
         self._last_lane: tuple[int, int] | None = None
@@ -76,12 +77,23 @@ class OutsideRouteLanesTest(Criterion):
         d_drive = math.dist(loc, (driving.x[0], driving.y[0], driving.z[0]))
         width = float(driving.lane_width[0])
         # a parking lane counts only when nearer than the driving lane (the bound skips most queries)
-        if self._has_parking and self.town.lane_distance_bound(loc[0], loc[1], LaneType.PARKING) <= d_drive:
+        if self._has_parking and self._parking_bound(loc[0], loc[1], d_drive) <= d_drive:
             park = self.town.get_waypoints(loc[None, :2], LaneType.PARKING, z=[loc[2]])
             d_park = math.dist(loc, (park.x[0], park.y[0], park.z[0]))
             if d_drive >= d_park:
                 d_drive, width = d_park, float(park.lane_width[0])
         self.outside_lane_active = bool(d_drive > width / 2 + self.ALLOWED_OUT_DISTANCE)
+
+    def _parking_bound(self, x: float, y: float, d_drive: float) -> float:
+        """A lower bound of the distance to every parking centre line: ``Town.lane_distance_bound`` at
+        the last place it was asked, less the distance moved since (triangle inequality); asked
+        anew only when that no longer exceeds ``d_drive``."""
+        ax, ay, bound = self._parking_anchor
+        bound -= math.hypot(x - ax, y - ay)
+        if bound <= d_drive:
+            bound = self.town.lane_distance_bound(x, y, LaneType.PARKING)
+            self._parking_anchor = (x, y, bound)
+        return bound
 
     def _check_wrong_lane(self, tick: TickState, driving) -> None:
         lane = (int(driving.road_id[0]), int(driving.lane_id[0]))

@@ -1,0 +1,26 @@
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from mmfnsim.map.point_grid import PointGrid
+
+
+@pytest.mark.parametrize("k", [1, 4, 8])
+def test_same_neighbours_as_the_kd_tree(k):
+    rng = np.random.default_rng(5)
+    # lane-like samples: points along a few lines plus scattered ones, and queries near and far
+    t = np.linspace(0, 200, 400)
+    pts = np.concatenate([np.column_stack([t, 3.5 * j + 0.0 * t]) for j in range(4)] + [rng.random((300, 2)) * 200])
+    grid, tree = PointGrid(pts, cell=4.0), cKDTree(pts)
+    queries = np.concatenate([rng.random((400, 2)) * 200, rng.random((50, 2)) * 600 - 200])  # some far outside
+    for x, y in queries:
+        d, i = grid.query(float(x), float(y), k)
+        d_ref, i_ref = tree.query([x, y], k)
+        assert np.array_equal(i, np.atleast_1d(i_ref))
+        assert np.array_equal(d, np.atleast_1d(d_ref))   # bit for bit
+
+
+def test_fewer_points_in_the_cells_than_asked_falls_back_to_the_tree():
+    pts = np.array([[0.0, 0.0], [100.0, 0.0], [0.0, 100.0]])
+    d, i = PointGrid(pts, cell=4.0).query(1.0, 2.0, 3)
+    assert i.tolist() == [0, 2, 1] and d[0] == pytest.approx(5 ** 0.5)
