@@ -35,19 +35,23 @@ class PointGrid:
             self._tree = cKDTree(self.xy)
         return self._tree
 
+    def around(self, x: float, y: float) -> np.ndarray | None:
+        """Indices of the points in the 3 x 3 cells around (x, y) (None when they hold none)."""
+        cx, cy = math.floor(x / self.cell), math.floor(y / self.cell)
+        cells = self._cells
+        found = [cells[key] for key in ((cx + i, cy + j) for i in (-1, 0, 1) for j in (-1, 0, 1)) if key in cells]
+        return np.concatenate(found) if found else None
+
     def query(self, x: float, y: float, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
         """Distances (k,) and indices (k,) of the ``k`` points nearest (x, y), nearest first."""
         h = self.cell
-        cx, cy = math.floor(x / h), math.floor(y / h)
-        cells = self._cells
-        found = [cells[key] for key in ((cx + i, cy + j) for i in (-1, 0, 1) for j in (-1, 0, 1)) if key in cells]
-        if found:
-            cand = np.concatenate(found)
-            if len(cand) >= k:
-                d2 = (self.xy[cand, 0] - x) ** 2 + (self.xy[cand, 1] - y) ** 2
-                sel = np.argsort(d2, kind="stable")[:k]
-                reach = min(x - (cx - 1) * h, (cx + 2) * h - x, y - (cy - 1) * h, (cy + 2) * h - y)
-                if d2[sel[-1]] <= reach * reach:      # nothing outside the 3 x 3 cells can be nearer
-                    return np.sqrt(d2[sel]), cand[sel]
+        cand = self.around(x, y)
+        if cand is not None and len(cand) >= k:
+            cx, cy = math.floor(x / h), math.floor(y / h)
+            d2 = (self.xy[cand, 0] - x) ** 2 + (self.xy[cand, 1] - y) ** 2
+            sel = np.argsort(d2, kind="stable")[:k]
+            reach = min(x - (cx - 1) * h, (cx + 2) * h - x, y - (cy - 1) * h, (cy + 2) * h - y)
+            if d2[sel[-1]] <= reach * reach:      # nothing outside the 3 x 3 cells can be nearer
+                return np.sqrt(d2[sel]), cand[sel]
         d, i = self.tree.query([x, y], k)
         return np.atleast_1d(d), np.atleast_1d(i)

@@ -21,6 +21,7 @@ from mmfnsim.geometry.frames import GeoReference
 from mmfnsim.map import cache
 from mmfnsim.map.build import build_lanes
 from mmfnsim.map.features import FeatureBuilder, Signal, StaticObject
+from mmfnsim.map.point_grid import PointGrid
 from mmfnsim.map.types import LaneType, MarkingType
 from mmfnsim.map.waypoint import Waypoint
 from mmfnsim.opendrive.parser import parse_string, read_text
@@ -342,18 +343,12 @@ class Town:
             return None
         return self.waypoint_at(lane, along)
 
-    def _grid(self, lane_type: int) -> tuple[dict[tuple[int, int], np.ndarray], np.ndarray]:
-        """Point ids of ``lane_type`` bucketed in GRID_CELL squares (single-point queries)."""
+    def _grid(self, lane_type: int) -> tuple[PointGrid, np.ndarray]:
+        """The points of ``lane_type`` bucketed in GRID_CELL squares (single-point queries) and their ids."""
         key = ("grid", int(lane_type))
         if key not in self._indexes:
             _, ids = self._index(lane_type)
-            cells = np.floor(self.points[ids, :2] / GRID_CELL).astype(np.int64)
-            order = np.lexsort((cells[:, 1], cells[:, 0]))
-            cells, sorted_ids = cells[order], ids[order]
-            cuts = np.flatnonzero(np.any(np.diff(cells, axis=0) != 0, axis=1)) + 1
-            bounds = np.r_[0, cuts, len(sorted_ids)]
-            table = {(int(cells[i, 0]), int(cells[i, 1])): sorted_ids[i:j] for i, j in zip(bounds[:-1], bounds[1:])}
-            self._indexes[key] = (table, ids)
+            self._indexes[key] = (PointGrid(self.points[ids], GRID_CELL), ids)
         return self._indexes[key]
 
     @cached_property
@@ -376,12 +371,11 @@ class Town:
                      fallback: bool = True) -> tuple[int, float, bool]:
         """:meth:`get_waypoints` for one point: the k nearest samples of the grid cells around it
         (the k-d tree when there are none), projected in plain Python."""
-        table, _ = self._grid(lane_type)
-        cx, cy = math.floor(x / GRID_CELL), math.floor(y / GRID_CELL)
-        found = [table[c] for c in ((cx + i, cy + j) for i in (-1, 0, 1) for j in (-1, 0, 1)) if c in table]
-        if not found:
+        grid, ids = self._grid(lane_type)
+        near = grid.around(x, y)
+        if near is None:
             return self._tree_one(x, y, lane_type, z) if fallback else (-1, 0.0, False)
-        cand = np.concatenate(found)
+        cand = ids[near]
         if len(cand) > k:
             d2 = (self.points[cand, 0] - x) ** 2 + (self.points[cand, 1] - y) ** 2
             cand = cand[np.argpartition(d2, k)[:k]]
