@@ -254,9 +254,10 @@ class LaneNetwork:
     def project(self, x: np.ndarray, y: np.ndarray):
         """Nearest lane, arc length and distance to the centre line for points (vectorised)."""
         if self._tree is None:
-            self._tree = cKDTree(self.pts[:, :2])
+            self._grid = PointGrid(self.pts)
+            self._tree = self._grid.tree
             self._owner = np.repeat(np.arange(len(self.length)), self.count)
-        d, i = self._tree.query(np.column_stack([x, y]))
+        d, i = self._grid.query_points(x, y)
         lane = self._owner[i]
         return lane, self.key[i] - self.offset[lane], d
 
@@ -326,10 +327,7 @@ class LaneNetwork:
             self._zpts = self.town.points
             self._zgrid = PointGrid(self._zpts)
         k = min(4, len(self._zpts))
-        if len(x) == 1:
-            i = self._zgrid.query(float(x[0]), float(y[0]), k)[1]
-        else:
-            i = self._zgrid.tree.query(np.column_stack([x, y]), k)[1]
+        i = self._zgrid.query_points(x, y, k)[1]
         z = self._zpts[i.reshape(len(x), k), 2]
         if prev_z is None:
             return z[:, 0].copy()

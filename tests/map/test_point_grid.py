@@ -24,3 +24,14 @@ def test_fewer_points_in_the_cells_than_asked_falls_back_to_the_tree():
     pts = np.array([[0.0, 0.0], [100.0, 0.0], [0.0, 100.0]])
     d, i = PointGrid(pts, cell=4.0).query(1.0, 2.0, 3)
     assert i.tolist() == [0, 2, 1] and d[0] == pytest.approx(5 ** 0.5)
+
+
+@pytest.mark.parametrize("n, k", [(0, 1), (1, 1), (3, 1), (3, 4), (10, 1), (10, 4)])
+def test_query_points_is_shaped_and_valued_like_the_kd_tree(n, k):
+    rng = np.random.default_rng(n + k)
+    pts = rng.random((500, 2)) * 100
+    grid, tree = PointGrid(pts), cKDTree(pts)
+    q = rng.random((n, 2)) * 100
+    d, i = grid.query_points(q[:, 0], q[:, 1], k)
+    d_ref, i_ref = tree.query(q, k)
+    assert d.shape == np.shape(d_ref) and np.array_equal(i, i_ref) and np.array_equal(d, d_ref)
