@@ -279,15 +279,13 @@ class Town:
         dx, dy = x - wp.x, y - wp.y
         lateral = math.cos(wp.yaw) * dy - math.sin(wp.yaw) * dx
         junction = int(self.lanes.junction[lane])
-
-        def one(v, dtype=float):
-            return np.array([v], dtype=dtype)
-
+        f = np.array([along, wp.x, wp.y, wp.z, wp.yaw, wp.lane_width, math.hypot(dx, dy), lateral], float)
+        i = np.array([lane, self.lanes.road[lane], self.lanes.lane_id[lane], junction], np.int64)
+        b = np.array([junction >= 0, inside], bool)
         return WaypointBatch(
-            lane=one(lane, np.int64), along=one(along), x=one(wp.x), y=one(wp.y), z=one(wp.z), yaw=one(wp.yaw),
-            lane_width=one(wp.lane_width), distance=one(math.hypot(dx, dy)), lateral=one(lateral),
-            road_id=one(self.lanes.road[lane], np.int64), lane_id=one(self.lanes.lane_id[lane], np.int64),
-            is_junction=one(junction >= 0, bool), junction_id=one(junction, np.int64), inside=one(inside, bool))
+            lane=i[0:1], along=f[0:1], x=f[1:2], y=f[2:3], z=f[3:4], yaw=f[4:5], lane_width=f[5:6],
+            distance=f[6:7], lateral=f[7:8], road_id=i[1:2], lane_id=i[2:3], is_junction=b[0:1],
+            junction_id=i[3:4], inside=b[1:2])
 
     def _project(self, xy: np.ndarray, p: np.ndarray, z=None) -> WaypointBatch:
         """Project each point ``xy[i]`` onto the lane segments at candidate samples ``p[i]`` (N, k)."""
