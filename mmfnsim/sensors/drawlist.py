@@ -319,7 +319,9 @@ def build_drawlist(scene: StaticScene, snapshot: Snapshot, prisms: PrismSet, pos
 
     With ``mirror_range`` > 0 the list also carries ``mirror``: the side faces nearer than that,
     reflected in the ground plane (for wet roads), in the same order (mirroring keeps the 2D
-    visibility order; roofs and ground-level undersides are never seen in the mirror).
+    visibility order; roofs and ground-level undersides are never seen in the mirror).  Prisms the
+    painter's order drops as hidden stay hidden in the mirror: seen from below the ground, a nearer
+    ground-standing prism covers even more of what stands behind it.
     """
     cam = pose.origin
     rot = pose.rotation

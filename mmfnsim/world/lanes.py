@@ -74,7 +74,7 @@ class LaneNetwork:
         self._dx, self._dy, self._dz = (self.pts[nxt, i] - self.pts[:, i] for i in range(3))
         self._dh = self.heading[nxt] - self.heading
         self._last_seg = self.start + self.count - 2
-        self._tree = None
+        self._grid: PointGrid | None = None                 # the lane samples, built on first query
         self._zgrid = None
         self.town_to_net = None
         self._has_side = None
@@ -251,22 +251,23 @@ class LaneNetwork:
         return (self._px[i] + self._dx[i] * f, self._py[i] + self._dy[i] * f, self._pz[i] + self._dz[i] * f,
                 self.heading[i] + dh * f, dh * inv)
 
+    def _samples(self) -> PointGrid:
+        """The lane samples' nearest-point index (``_owner``: the lane of each sample)."""
+        if self._grid is None:
+            self._grid = PointGrid(self.pts)
+            self._owner = np.repeat(np.arange(len(self.length)), self.count)
+        return self._grid
+
     def project(self, x: np.ndarray, y: np.ndarray):
         """Nearest lane, arc length and distance to the centre line for points (vectorised)."""
-        if self._tree is None:
-            self._grid = PointGrid(self.pts)
-            self._tree = self._grid.tree
-            self._owner = np.repeat(np.arange(len(self.length)), self.count)
-        d, i = self._grid.query_points(x, y)
+        d, i = self._samples().query_points(x, y)
         lane = self._owner[i]
         return lane, self.key[i] - self.offset[lane], d
 
     def project_heading(self, x: np.ndarray, y: np.ndarray, yaw: np.ndarray):
         """Like :meth:`project` but only onto lanes whose direction is within 90 degrees of ``yaw``."""
-        if self._tree is None:
-            self.project(x[:1], y[:1])
         k = min(16, len(self.key))
-        d, i = self._tree.query(np.column_stack([x, y]), k)
+        d, i = self._samples().tree.query(np.column_stack([x, y]), k)
         i = i.reshape(len(x), k)
         dh = np.cos(self.heading[i] - np.asarray(yaw, float)[:, None])
         score = d.reshape(len(x), k) + np.where(dh > 0.0, 0.0, 1e6)
@@ -287,10 +288,8 @@ class LaneNetwork:
         w = self.width[lane]
         nx, ny = -np.sin(yaw), np.cos(yaw)
         px, py = x + nx * side * w, y + ny * side * w
-        if self._tree is None:
-            self.project(px[:1], py[:1])
         k = min(8, len(self.key))
-        d, i = self._tree.query(np.column_stack([px, py]), k)
+        d, i = self._samples().tree.query(np.column_stack([px, py]), k)
         d, i = d.reshape(len(px), k), i.reshape(len(px), k)
         owner = self._owner[i]
         sep = (self._px[i] - x[:, None]) * nx[:, None] + (self._py[i] - y[:, None]) * ny[:, None]
