@@ -38,6 +38,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from mmfnsim.jit import kernel
+
 GRAVITY = 9.81
 AIR_DENSITY = 1.225
 
@@ -111,6 +113,15 @@ class ParamArrays:
     throttle_rate: np.ndarray
     brake_rate: np.ndarray
 
+    TABLE = ("wheelbase", "rear_axle_offset", "max_steer", "mass", "drag_k", "max_power", "max_drive_accel",
+             "roll_decel", "engine_brake_decel", "brake_decel", "hand_brake_decel", "top_speed", "reverse_top_speed",
+             "mu_lateral")
+
+    def __post_init__(self):
+        # the per-vehicle columns as one (K, 14) table and the (rise, fall) rates as one (K, 6), for the kernel
+        self.table = np.array([getattr(self, name) for name in self.TABLE], float).reshape(14, -1).T.copy()
+        self.rates = np.concatenate([self.steer_rate, self.throttle_rate, self.brake_rate], axis=1)
+
     @classmethod
     def stack(cls, params: list[VehicleParams]) -> ParamArrays:
         def col(name):
@@ -131,15 +142,6 @@ class ParamArrays:
             throttle_rate=np.array([p.throttle_rate for p in params], float).reshape(-1, 2),
             brake_rate=np.array([p.brake_rate for p in params], float).reshape(-1, 2),
         )
-
-
-def rate_limit(current: np.ndarray, target: np.ndarray, rates: np.ndarray, dt: float) -> np.ndarray:
-    """Move ``current`` toward ``target`` at rise rate (away from 0) or fall rate (toward 0), per second."""
-    rising = np.abs(target) > np.abs(current)
-    same_side = np.sign(target) * np.sign(current) >= 0
-    rate = np.where(rising & same_side, rates[:, 0], rates[:, 1])
-    step = rate * dt
-    return current + np.minimum(np.maximum(target - current, -step), step)
 
 
 @dataclass
@@ -163,61 +165,90 @@ class BicycleState:
         return cls(*(z.copy() for _ in range(10)))
 
 
-def longitudinal_accel(v, throttle, brake, hand_brake, reverse, p: ParamArrays) -> np.ndarray:
-    """Signed acceleration along the heading from drive force, braking and resistances."""
-    direction = np.where(reverse, -1.0, 1.0)
-    speed = np.abs(v)
-    power_limited = p.max_power / (p.mass * np.maximum(speed, 1.0))
-    drive = throttle * np.minimum(p.max_drive_accel, power_limited) * direction
-    # no drive beyond the top speed in the driven direction
-    top = np.where(reverse, p.reverse_top_speed, p.top_speed)
-    drive = np.where((v * direction) >= top, 0.0, drive)
-    resist = (p.roll_decel + p.drag_k * v * v + p.engine_brake_decel * (1.0 - throttle)
-              + brake * p.brake_decel + np.where(hand_brake, p.hand_brake_decel, 0.0))
-    return drive, resist
-
-
 def step_bicycle(s: BicycleState, throttle, steer, brake, hand_brake, reverse, p: ParamArrays,
                  dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Advance the speed and heading rate of K vehicles by ``dt`` (positions are left to the physics).
 
     Returns (velocity_x, velocity_y, yaw_rate) that the physics step should apply this tick; the
-    state's ``v``, ``steer``, ``throttle``, ``brake`` and ``yaw_rate`` are updated in place.
+    state's ``v``, ``v_lat``, ``steer``, ``throttle``, ``brake``, ``yaw_rate`` and ``beta`` are updated.
     """
-    s.steer = rate_limit(s.steer, steer, p.steer_rate, dt)          # inputs are clipped by the Fleet
-    s.throttle = rate_limit(s.throttle, throttle, p.throttle_rate, dt)
-    s.brake = rate_limit(s.brake, brake, p.brake_rate, dt)
+    out = _bicycle(s.yaw, s.v, s.v_lat, s.steer, s.throttle, s.brake, np.asarray(throttle, float),
+                   np.asarray(steer, float), np.asarray(brake, float), np.asarray(hand_brake, bool),
+                   np.asarray(reverse, bool), p.table, p.rates, p.curve_x, p.curve_y, float(dt))
+    s.v, s.v_lat, s.steer, s.throttle, s.brake, s.yaw_rate, s.beta, vx, vy = out
+    return vx, vy, s.yaw_rate
 
-    drive, resist = longitudinal_accel(s.v, s.throttle, s.brake, hand_brake, reverse, p)
-    v_drive = s.v + drive * dt
-    # resistances act toward zero speed and never reverse the motion on their own
-    mag = np.abs(v_drive) - resist * dt
-    v_new = np.sign(v_drive) * np.maximum(mag, 0.0)
-    s.v = v_new
 
-    # lateral slide left over from impacts decays with tyre friction
-    lat = np.abs(s.v_lat) - p.mu_lateral * GRAVITY * dt
-    s.v_lat = np.sign(s.v_lat) * np.maximum(lat, 0.0)
+@kernel
+def _rate_limit(current, target, rise, fall, dt):
+    """Move ``current`` toward ``target`` at the rise rate (away from 0) or the fall rate (toward 0), per second."""
+    rising = abs(target) > abs(current) and np.sign(target) * np.sign(current) >= 0
+    step = (rise if rising else fall) * dt
+    return current + min(max(target - current, -step), step)
 
-    kmh = np.abs(v_new) * 3.6
-    factor = np.interp(kmh, p.curve_x, p.curve_y)
-    delta = -s.steer * p.max_steer * factor            # positive steer = right = clockwise
-    tan_d = np.tan(delta)
-    beta = np.arctan(p.rear_axle_offset / p.wheelbase * tan_d)
-    yaw_rate = v_new * np.cos(beta) * tan_d / p.wheelbase
-    # friction circle: lateral acceleration v * r limited to mu g (understeer)
-    a_lat_max = p.mu_lateral * GRAVITY
-    a_lat = np.abs(v_new * yaw_rate)
-    scale = np.where(a_lat > a_lat_max, a_lat_max / np.maximum(a_lat, 1e-9), 1.0)
-    yaw_rate = yaw_rate * scale
-    s.yaw_rate = yaw_rate
-    s.beta = beta * scale
 
-    heading = s.yaw + 0.5 * yaw_rate * dt + s.beta     # direction of travel over this tick
-    c, sn = np.cos(heading), np.sin(heading)
-    vx = v_new * c - s.v_lat * sn
-    vy = v_new * sn + s.v_lat * c
-    return vx, vy, yaw_rate
+@kernel
+def _interp(x, xp, fp):
+    """``np.interp`` of one value (the same arithmetic as numpy's)."""
+    n = len(xp)
+    if np.isnan(x):
+        return x
+    if x < xp[0]:
+        return fp[0]
+    if x >= xp[n - 1]:
+        return fp[n - 1]
+    j = np.searchsorted(xp, x, side="right") - 1
+    if xp[j] == x:
+        return fp[j]
+    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
+    return slope * (x - xp[j]) + fp[j]
+
+
+@kernel
+def _bicycle(yaw, v, v_lat, steer_s, throttle_s, brake_s, throttle, steer, brake, hand_brake, reverse, table,
+             rates, curve_x, curve_y, dt):
+    """:func:`step_bicycle` per vehicle: rate-limited inputs, drive and resistances, the bicycle's yaw rate
+    within the friction circle, and the velocity over the tick."""
+    k = len(v)
+    out = np.empty((9, k))
+    for r in range(k):
+        wheelbase, rear_axle_offset, max_steer, mass, drag_k = table[r, 0], table[r, 1], table[r, 2], table[r, 3], \
+            table[r, 4]
+        max_power, max_drive_accel, roll_decel, engine_brake_decel = table[r, 5], table[r, 6], table[r, 7], \
+            table[r, 8]
+        brake_decel, hand_brake_decel, top_speed, reverse_top_speed, mu_lateral = table[r, 9], table[r, 10], \
+            table[r, 11], table[r, 12], table[r, 13]
+        st = _rate_limit(steer_s[r], steer[r], rates[r, 0], rates[r, 1], dt)
+        th = _rate_limit(throttle_s[r], throttle[r], rates[r, 2], rates[r, 3], dt)
+        br = _rate_limit(brake_s[r], brake[r], rates[r, 4], rates[r, 5], dt)
+        direction = -1.0 if reverse[r] else 1.0
+        speed = abs(v[r])
+        power_limited = max_power / (mass * max(speed, 1.0))
+        drive = th * min(max_drive_accel, power_limited) * direction
+        top = reverse_top_speed if reverse[r] else top_speed
+        if v[r] * direction >= top:                 # no drive beyond the top speed in the driven direction
+            drive = 0.0
+        resist = (roll_decel + drag_k * v[r] * v[r] + engine_brake_decel * (1.0 - th) + br * brake_decel
+                  + (hand_brake_decel if hand_brake[r] else 0.0))
+        v_drive = v[r] + drive * dt
+        # resistances act toward zero speed and never reverse the motion on their own
+        v_new = np.sign(v_drive) * max(abs(v_drive) - resist * dt, 0.0)
+        # lateral slide left over from impacts decays with tyre friction
+        lat = np.sign(v_lat[r]) * max(abs(v_lat[r]) - mu_lateral * GRAVITY * dt, 0.0)
+        factor = _interp(abs(v_new) * 3.6, curve_x, curve_y)
+        tan_d = np.tan(-st * max_steer * factor)     # positive steer = right = clockwise
+        beta = np.arctan(rear_axle_offset / wheelbase * tan_d)
+        yaw_rate = v_new * np.cos(beta) * tan_d / wheelbase
+        # friction circle: lateral acceleration v * r limited to mu g (understeer)
+        a_lat_max = mu_lateral * GRAVITY
+        a_lat = abs(v_new * yaw_rate)
+        scale = a_lat_max / max(a_lat, 1e-9) if a_lat > a_lat_max else 1.0
+        yaw_rate = yaw_rate * scale
+        beta = beta * scale
+        heading = yaw[r] + 0.5 * yaw_rate * dt + beta      # direction of travel over this tick
+        c, sn = np.cos(heading), np.sin(heading)
+        out[:, r] = (v_new, lat, st, th, br, yaw_rate, beta, v_new * c - lat * sn, v_new * sn + lat * c)
+    return out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8]
 
 
 def absorb_physics(s: BicycleState, x, y, yaw, vx, vy, dt: float) -> None:

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from mmfnsim.jit import kernel
 from mmfnsim.map.point_grid import PointGrid
 
 CONFLICT_RADIUS = 2.0     # m: closer centre lines than this conflict inside a junction
@@ -66,13 +67,15 @@ class LaneNetwork:
         self.jl[jlanes] = np.arange(len(jlanes))
         self.jlanes = jlanes
         self.conflict, self.conflict_end, self.sib_ptr, self.sib_idx, self.sib_overlap = self._conflicts()
-        # per-point segment data for fast sampling (segment i runs from point i to i + 1)
+        # per-point segment data for fast sampling (segment i runs from point i to i + 1): rows x, dx, y, dy,
+        # z, dz, heading, d heading, 1 / length
         nxt = np.minimum(np.arange(len(self.key)) + 1, max(len(self.key) - 1, 0))
         span = self.key[nxt] - self.key
-        self._inv = np.where(span > 1e-9, 1.0 / np.where(span > 1e-9, span, 1.0), 0.0)
-        self._px, self._py, self._pz = (np.ascontiguousarray(self.pts[:, i]) for i in range(3))
-        self._dx, self._dy, self._dz = (self.pts[nxt, i] - self.pts[:, i] for i in range(3))
-        self._dh = self.heading[nxt] - self.heading
+        inv = np.where(span > 1e-9, 1.0 / np.where(span > 1e-9, span, 1.0), 0.0)
+        d = self.pts[nxt] - self.pts
+        self._seg = np.array([self.pts[:, 0], d[:, 0], self.pts[:, 1], d[:, 1], self.pts[:, 2], d[:, 2],
+                              self.heading, self.heading[nxt] - self.heading, inv], float).reshape(9, -1)
+        self._px, self._py = self._seg[0], self._seg[2]
         self._last_seg = self.start + self.count - 2
         self._grid: PointGrid | None = None                 # the lane samples, built on first query
         self._zgrid = None
@@ -241,15 +244,10 @@ class LaneNetwork:
 
         ``yaw`` is unwrapped (continuous along a lane); wrap it before reporting.
         """
-        s = np.minimum(np.maximum(s, 0.0), self.length[lane])
-        k = self.offset[lane] + s
-        i = self.key.searchsorted(k, side="right") - 1
-        i = np.minimum(np.maximum(i, self.start[lane]), self._last_seg[lane])
-        inv = self._inv[i]
-        f = (k - self.key[i]) * inv
-        dh = self._dh[i]
-        return (self._px[i] + self._dx[i] * f, self._py[i] + self._dy[i] * f, self._pz[i] + self._dz[i] * f,
-                self.heading[i] + dh * f, dh * inv)
+        lane, s = np.asarray(lane, np.int64), np.asarray(s, float)
+        out = _sample(lane.ravel(), s.ravel(), self.key, self._seg, self.length, self.offset, self.start,
+                      self._last_seg)
+        return out if lane.ndim == 1 else tuple(a.reshape(lane.shape) for a in out)
 
     def _samples(self) -> PointGrid:
         """The lane samples' nearest-point index (``_owner``: the lane of each sample)."""
@@ -332,3 +330,28 @@ class LaneNetwork:
             return z[:, 0].copy()
         pick = np.argmin(np.abs(z - np.asarray(prev_z, float)[:, None]) + np.arange(k) * 1e-3, axis=1)
         return z[np.arange(len(x)), pick]
+
+
+@kernel
+def _sample(lane, s, key, seg, length, offset, start, last):
+    """:meth:`LaneNetwork.sample` per point: the lane's segment under ``s``, linearly interpolated."""
+    n = len(lane)
+    x, y, z, yaw, curv = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    for j in range(n):
+        ln = lane[j]
+        sj = s[j]
+        if sj < 0.0:
+            sj = 0.0
+        if sj > length[ln]:
+            sj = length[ln]
+        k = offset[ln] + sj
+        i = min(max(np.searchsorted(key, k, side="right") - 1, start[ln]), last[ln])
+        inv = seg[8, i]
+        f = (k - key[i]) * inv
+        dh = seg[7, i]
+        x[j] = seg[0, i] + seg[1, i] * f
+        y[j] = seg[2, i] + seg[3, i] * f
+        z[j] = seg[4, i] + seg[5, i] * f
+        yaw[j] = seg[6, i] + dh * f
+        curv[j] = dh * inv
+    return x, y, z, yaw, curv

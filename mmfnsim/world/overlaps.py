@@ -1,4 +1,4 @@
-"""Vectorised oriented-box overlap tests (NPC-NPC contacts that pymunk does not resolve)."""
+"""Oriented-box overlap tests: NPC-NPC contacts that pymunk does not resolve, swept paths, spawn spots."""
 
 from __future__ import annotations
 
@@ -6,37 +6,7 @@ import math
 
 import numpy as np
 
-
-def candidate_pairs(x: np.ndarray, y: np.ndarray, radius: np.ndarray, margin: float = 0.0):
-    """Index pairs (i, j), i < j, whose bounding circles (plus ``margin``) overlap, sorted by (i, j).
-
-    Sort-and-sweep on x with ``searchsorted`` windows: O(N log N + pairs) in a fixed number of numpy
-    calls (no per-box Python loop, no tree to build).
-    """
-    n = len(x)
-    e = np.zeros(0, np.int64)
-    if n < 2:
-        return e, e
-    r = radius + margin
-    reach = 2.0 * float(r.max())
-    order = np.argsort(x, kind="stable")
-    xs = x[order]
-    hi = np.searchsorted(xs, xs + reach, side="right")
-    counts = hi - np.arange(1, n + 1)
-    total = int(counts.sum())
-    if total == 0:
-        return e, e
-    a = np.repeat(np.arange(n), counts)
-    b = a + 1 + (np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts))
-    ia, ib = order[a], order[b]
-    rr = r[ia] + r[ib]
-    dy = y[ia] - y[ib]
-    dx = xs[b] - xs[a]
-    keep = (np.abs(dy) <= rr) & (dx * dx + dy * dy <= rr * rr)
-    ia, ib = ia[keep], ib[keep]
-    lo, hi2 = np.minimum(ia, ib), np.maximum(ia, ib)
-    o = np.lexsort((hi2, lo))
-    return lo[o], hi2[o]
+from mmfnsim.jit import kernel
 
 
 def boxes_overlap(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb) -> np.ndarray:
@@ -52,8 +22,9 @@ def boxes_overlap(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb) -> np.ndarray:
     return ~sep
 
 
+@kernel
 def box_overlap_scalar(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb) -> bool:
-    """Separating-axis test of two oriented rectangles (scalar floats; cheap for a few pairs)."""
+    """Separating-axis test of two oriented rectangles (scalar floats)."""
     dx, dy = xb - xa, yb - ya
     ca, sa, cb, sb = math.cos(yawa), math.sin(yawa), math.cos(yawb), math.sin(yawb)
     c, s = abs(ca * cb + sa * sb), abs(sa * cb - ca * sb)
@@ -66,11 +37,41 @@ def box_overlap_scalar(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb) -> bool:
     return abs(dy * cb - dx * sb) <= eyb + exa * s + eya * c
 
 
-def overlapping_pairs(x, y, yaw, ex, ey):
-    """All pairs (i < j) of overlapping oriented boxes."""
-    rad = np.hypot(ex, ey)
-    i, j = candidate_pairs(x, y, rad)
-    if i.size == 0:
-        return i, j
-    hit = boxes_overlap(x[i], y[i], yaw[i], ex[i], ey[i], x[j], y[j], yaw[j], ex[j], ey[j])
-    return i[hit], j[hit]
+@kernel
+def contact_pairs(x, y, z, radius, yaw, ex, ey, lane, s, half_len, n_npc, level_gap):
+    """Index pairs (i < j, sorted) of overlapping boxes with i an NPC row (rows below ``n_npc``; the rest are
+    walkers, which NPCs hit but which are not tested against each other).
+
+    Sort-and-sweep on x over the bounding circles, then the same level (``level_gap``), then two NPCs on the
+    same lane only when their arc-length intervals (``s`` +- ``half_len``) overlap, then the box test.
+    """
+    n = len(x)
+    out_i, out_j = [], []
+    if n < 2:
+        return np.array(out_i, np.int64), np.array(out_j, np.int64)
+    reach = 2.0 * radius.max()
+    order = np.argsort(x, kind="mergesort")
+    xs = x[order]
+    for a in range(n):
+        ia = order[a]
+        lim = xs[a] + reach
+        b = a + 1
+        while b < n and xs[b] <= lim:
+            ib = order[b]
+            rr = radius[ia] + radius[ib]
+            dy = y[ia] - y[ib]
+            dx = xs[b] - xs[a]
+            b += 1
+            if abs(dy) > rr or dx * dx + dy * dy > rr * rr:
+                continue
+            i, j = min(ia, ib), max(ia, ib)
+            if i >= n_npc or abs(z[i] - z[j]) >= level_gap:
+                continue
+            if j < n_npc and lane[i] == lane[j] and abs(s[i] - s[j]) >= half_len[i] + half_len[j]:
+                continue
+            if box_overlap_scalar(x[i], y[i], yaw[i], ex[i], ey[i], x[j], y[j], yaw[j], ex[j], ey[j]):
+                out_i.append(i)
+                out_j.append(j)
+    pi, pj = np.array(out_i, np.int64), np.array(out_j, np.int64)
+    o = np.argsort(pi * n + pj)
+    return pi[o], pj[o]

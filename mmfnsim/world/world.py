@@ -24,7 +24,7 @@ from mmfnsim.world.dynamics import VehicleParams, absorb_physics, integrate_free
 from mmfnsim.world.events import CollisionEvent
 from mmfnsim.world.fleet import Fleet
 from mmfnsim.world.lights import TrafficLightController
-from mmfnsim.world.overlaps import box_overlap_scalar, boxes_overlap, candidate_pairs
+from mmfnsim.world.overlaps import contact_pairs
 from mmfnsim.world.physics import PhysicsSpace
 from mmfnsim.world.snapshot import ActorKind, Snapshot
 from mmfnsim.world.walkers import WalkerControl, WalkerManager, WalkerStep
@@ -500,30 +500,13 @@ class World:
             return
         nw = len(w)
         if nw:
-            x, y, z = np.concatenate([tm.x, w.x]), np.concatenate([tm.y, w.y]), np.concatenate([tm.z, w.z])
+            x, y, z, yaw = (np.concatenate([a, b]) for a, b in ((tm.x, w.x), (tm.y, w.y), (tm.z, w.z), (tm.yaw, w.yaw)))
+            ext = np.concatenate([tm.extent[:, :2], w.extent[:, :2]])
             rad = np.concatenate([tm.radius, np.hypot(w.extent[:, 0], w.extent[:, 1])])
         else:
-            x, y, z, rad = tm.x, tm.y, tm.z, tm.radius
-        i, j = candidate_pairs(x, y, rad)
-        n_npc = len(tm.ids)
-        keep = (i < n_npc) & (np.abs(z[i] - z[j]) < LEVEL_GAP)   # same level (bridges); no walker pairs
-        # two NPCs on the same lane are apart whenever their arc-length intervals are
-        both = keep & (j < n_npc)
-        bi, bj = np.minimum(i, n_npc - 1), np.minimum(j, n_npc - 1)
-        same_lane = both & (tm.lane[bi] == tm.lane[bj])
-        apart = same_lane & (np.abs(tm.s[bi] - tm.s[bj]) >= tm.half_len[bi] + tm.half_len[bj])
-        keep &= ~apart
-        i, j = i[keep], j[keep]
-        if i.size:
-            yaw = np.concatenate([tm.yaw, w.yaw]) if nw else tm.yaw
-            ex = np.concatenate([tm.extent[:, 0], w.extent[:, 0]]) if nw else tm.extent[:, 0]
-            ey = np.concatenate([tm.extent[:, 1], w.extent[:, 1]]) if nw else tm.extent[:, 1]
-            if i.size <= 16:                  # a few pairs: scalar tests beat numpy call overheads
-                hit = np.array([box_overlap_scalar(x[a], y[a], yaw[a], ex[a], ey[a], x[b], y[b], yaw[b], ex[b],
-                                                   ey[b]) for a, b in zip(i.tolist(), j.tolist())], bool)
-            else:
-                hit = boxes_overlap(x[i], y[i], yaw[i], ex[i], ey[i], x[j], y[j], yaw[j], ex[j], ey[j])
-            i, j = i[hit], j[hit]
+            x, y, z, yaw, ext, rad = tm.x, tm.y, tm.z, tm.yaw, tm.extent, tm.radius
+        i, j = contact_pairs(x, y, z, rad, yaw, ext[:, 0], ext[:, 1], tm.lane, tm.s, tm.half_len, len(tm.ids),
+                             LEVEL_GAP)
         if not i.size and not self._npc_contacts:
             return
         ids = np.concatenate([tm.ids, w.ids]) if nw else tm.ids

@@ -1,0 +1,18 @@
+"""Compiled kernels for the per-tick hot loops (numba, nopython mode).
+
+Most of a tick is numpy over a few hundred actors, where each call costs more than its arithmetic;
+the few loops that run most often are compiled instead.  Kernels do the same IEEE operations in the
+same order as the numpy code they replace (no fast-math, no fused multiply-add), so results stay bit
+for bit; ``error_model="numpy"`` keeps numpy's division semantics (inf / nan, no exception).
+Compiled code is cached next to the modules (or in numba's user cache when that is read-only), so
+only the first run after an install pays the compilation (a few seconds).
+"""
+
+from __future__ import annotations
+
+import numba
+
+
+def kernel(fn):
+    """``@kernel``: compile ``fn`` with the options every kernel of the project shares."""
+    return numba.njit(cache=True, error_model="numpy", nogil=True)(fn)
