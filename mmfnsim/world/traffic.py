@@ -52,6 +52,7 @@ import numpy as np
 
 from mmfnsim.world.overlaps import boxes_overlap
 from mmfnsim.world.snapshot import LightState
+from mmfnsim.world.traffic_kernels import nearest_hits, probe_pairs
 
 INF = 1e9
 JUNCTION_HORIZON = 40.0   # m: NPCs farther from a junction entrance skip the junction rules
@@ -573,43 +574,17 @@ class TrafficManager:
         kind_out = np.full(n, NPC)
         ox, oy, oz, oyaw, oex, oey, ovx, ovy = obs
         c, sn = self._cos, self._sin
-        rx, ry = ox[None, :] - self.x[:, None], oy[None, :] - self.y[:, None]
-        pi, pj = (rx * rx + ry * ry < cfg.probe_range * cfg.probe_range).nonzero()
-        if not pi.size:
-            return kind_out
-        rxp, ryp, cp, sp = rx[pi, pj], ry[pi, pj], c[pi], sn[pi]
-        dx = rxp * cp + ryp * sp
-        dy = ryp * cp - rxp * sp
-        dyaw = oyaw[pj] - np.arctan2(sp, cp)
-        cd, sd = np.abs(np.cos(dyaw)), np.abs(np.sin(dyaw))
-        lat_ext = oex[pj] * sd + oey[pj] * cd
-        lon_ext = oex[pj] * cd + oey[pj] * sd
-        level = np.abs(oz[pj] - self.z[pi]) < LEVEL_GAP
-        still = (np.abs(ovx[pj]) + np.abs(ovy[pj]) < self.cfg.still_speed) & (okind[pj] != WALKER)
-        pred = 0.5 * self.curv[pi] * dx * dx
-        lat = self.lat[pi]
-        if np.count_nonzero(lat):                 # the path converges to the lane centre
-            pred = pred - np.sign(lat) * np.minimum(np.abs(lat), np.maximum(dx, 0.0) * self._tan_lc)
-        hit = ~still & (dx > 0) & level & (np.abs(dy - pred) < self.half_w[pi] + lat_ext + 0.4)
-        gp = dx - self.half_len[pi] - lon_ext
-        sweep = still & level & (dx > -self.half_len[pi] - lon_ext)
+        pi, pj, hit, gp, sweep, reach = probe_pairs(
+            self.x, self.y, self.z, c, sn, self.curv, self.lat, self.half_w, self.half_len, self.radius, ox, oy,
+            oz, oyaw, oex, oey, ovx, ovy, okind == WALKER, cfg.probe_range, cfg.still_speed, self._tan_lc,
+            LEVEL_GAP, cfg.path_margin, SWEEP_STEP)
         if np.count_nonzero(sweep):
             q = sweep.nonzero()[0]
-            reach = np.sqrt(rxp[q] ** 2 + ryp[q] ** 2) + self.radius[pi[q]] + np.hypot(oex[pj[q]], oey[pj[q]]) + \
-                cfg.path_margin + SWEEP_STEP
             d_hit = self._sweep_cached("probe", pi[q], pj[q], ox, oy, oyaw, oex, oey,
-                                       np.minimum(reach, cfg.probe_range), reach > cfg.probe_range)
+                                       np.minimum(reach[q], cfg.probe_range), reach[q] > cfg.probe_range)
             gp[q] = d_hit - SWEEP_STEP
             hit[q] = d_hit < INF
-        if not np.count_nonzero(hit):
-            return kind_out
-        pi, pj, gp = pi[hit], pj[hit], gp[hit]
-        o = np.lexsort((gp, pi))
-        first = o[np.r_[True, pi[o][1:] != pi[o][:-1]]]
-        rows, cols = pi[first], pj[first]
-        G[4, rows] = gp[first]
-        V[4, rows] = ovx[cols] * c[rows] + ovy[cols] * sn[rows]
-        kind_out[rows] = okind[cols]
+        nearest_hits(pi, pj, hit, gp, ovx, ovy, okind, c, sn, G[4], V[4], kind_out)
         return kind_out
 
     def _ahead(self, rows: np.ndarray, d: np.ndarray, lanes_deep: int):
