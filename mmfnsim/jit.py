@@ -16,3 +16,15 @@ import numba
 def kernel(fn):
     """``@kernel``: compile ``fn`` with the options every kernel of the project shares."""
     return numba.njit(cache=True, error_model="numpy", nogil=True)(fn)
+
+
+@kernel
+def maximum(a, b):
+    """``np.maximum`` of two floats inside kernels (nan propagates; of two equal values, ``b``: -0.0 vs 0.0)."""
+    return a if a > b or a != a else b
+
+
+@kernel
+def minimum(a, b):
+    """``np.minimum`` of two floats inside kernels (nan propagates; of two equal values, ``b``)."""
+    return a if a < b or a != a else b

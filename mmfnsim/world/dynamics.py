@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mmfnsim.jit import kernel
+from mmfnsim.jit import kernel, maximum, minimum
 
 GRAVITY = 9.81
 AIR_DENSITY = 1.225
@@ -184,7 +184,7 @@ def _rate_limit(current, target, rise, fall, dt):
     """Move ``current`` toward ``target`` at the rise rate (away from 0) or the fall rate (toward 0), per second."""
     rising = abs(target) > abs(current) and np.sign(target) * np.sign(current) >= 0
     step = (rise if rising else fall) * dt
-    return current + min(max(target - current, -step), step)
+    return current + minimum(maximum(target - current, -step), step)
 
 
 @kernel
@@ -223,8 +223,8 @@ def _bicycle(yaw, v, v_lat, steer_s, throttle_s, brake_s, throttle, steer, brake
         br = _rate_limit(brake_s[r], brake[r], rates[r, 4], rates[r, 5], dt)
         direction = -1.0 if reverse[r] else 1.0
         speed = abs(v[r])
-        power_limited = max_power / (mass * max(speed, 1.0))
-        drive = th * min(max_drive_accel, power_limited) * direction
+        power_limited = max_power / (mass * maximum(speed, 1.0))
+        drive = th * minimum(max_drive_accel, power_limited) * direction
         top = reverse_top_speed if reverse[r] else top_speed
         if v[r] * direction >= top:                 # no drive beyond the top speed in the driven direction
             drive = 0.0
@@ -232,9 +232,9 @@ def _bicycle(yaw, v, v_lat, steer_s, throttle_s, brake_s, throttle, steer, brake
                   + (hand_brake_decel if hand_brake[r] else 0.0))
         v_drive = v[r] + drive * dt
         # resistances act toward zero speed and never reverse the motion on their own
-        v_new = np.sign(v_drive) * max(abs(v_drive) - resist * dt, 0.0)
+        v_new = np.sign(v_drive) * maximum(abs(v_drive) - resist * dt, 0.0)
         # lateral slide left over from impacts decays with tyre friction
-        lat = np.sign(v_lat[r]) * max(abs(v_lat[r]) - mu_lateral * GRAVITY * dt, 0.0)
+        lat = np.sign(v_lat[r]) * maximum(abs(v_lat[r]) - mu_lateral * GRAVITY * dt, 0.0)
         factor = _interp(abs(v_new) * 3.6, curve_x, curve_y)
         tan_d = np.tan(-st * max_steer * factor)     # positive steer = right = clockwise
         beta = np.arctan(rear_axle_offset / wheelbase * tan_d)
@@ -242,7 +242,7 @@ def _bicycle(yaw, v, v_lat, steer_s, throttle_s, brake_s, throttle, steer, brake
         # friction circle: lateral acceleration v * r limited to mu g (understeer)
         a_lat_max = mu_lateral * GRAVITY
         a_lat = abs(v_new * yaw_rate)
-        scale = a_lat_max / max(a_lat, 1e-9) if a_lat > a_lat_max else 1.0
+        scale = a_lat_max / maximum(a_lat, 1e-9) if a_lat > a_lat_max else 1.0
         yaw_rate = yaw_rate * scale
         beta = beta * scale
         heading = yaw[r] + 0.5 * yaw_rate * dt + beta      # direction of travel over this tick

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from mmfnsim.jit import kernel
+from mmfnsim.jit import kernel, maximum, minimum
 from mmfnsim.map.point_grid import PointGrid
 
 CONFLICT_RADIUS = 2.0     # m: closer centre lines than this conflict inside a junction
@@ -339,12 +339,7 @@ def _sample(lane, s, key, seg, length, offset, start, last):
     x, y, z, yaw, curv = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     for j in range(n):
         ln = lane[j]
-        sj = s[j]
-        if sj < 0.0:
-            sj = 0.0
-        if sj > length[ln]:
-            sj = length[ln]
-        k = offset[ln] + sj
+        k = offset[ln] + minimum(maximum(s[j], 0.0), length[ln])
         i = min(max(np.searchsorted(key, k, side="right") - 1, start[ln]), last[ln])
         inv = seg[8, i]
         f = (k - key[i]) * inv

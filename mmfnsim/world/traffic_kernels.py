@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from mmfnsim.jit import kernel
+from mmfnsim.jit import kernel, maximum, minimum
 
 
 @kernel
@@ -47,7 +47,7 @@ def probe_pairs(x, y, z, c, sn, curv, lat, half_w, half_len, radius, ox, oy, oz,
             still = abs(ovx[j]) + abs(ovy[j]) < still_speed and not walker[j]
             pred = 0.5 * curv[i] * dx * dx
             if lat[i] != 0.0:
-                pred = pred - np.sign(lat[i]) * min(abs(lat[i]), max(dx, 0.0) * tan_lc)
+                pred = pred - np.sign(lat[i]) * minimum(abs(lat[i]), maximum(dx, 0.0) * tan_lc)
             pi[k], pj[k] = i, j
             hit[k] = not still and dx > 0 and level and abs(dy - pred) < half_w[i] + lat_ext + 0.4
             gap[k] = dx - half_len[i] - lon_ext
