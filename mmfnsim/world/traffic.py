@@ -52,14 +52,24 @@ import numpy as np
 
 from mmfnsim.world.overlaps import boxes_overlap
 from mmfnsim.world.snapshot import LightState
-from mmfnsim.world.traffic_kernels import nearest_hits, probe_pairs
+from mmfnsim.world.traffic_kernels import (
+    INF,
+    NPC,
+    PROP,
+    VEHICLE,
+    WALKER,
+    idm_step,
+    lane_leaders,
+    lane_poses,
+    motion_rates,
+    nearest_hits,
+    probe_pairs,
+)
 
-INF = 1e9
 JUNCTION_HORIZON = 40.0   # m: NPCs farther from a junction entrance skip the junction rules
 RED, YELLOW, GREEN = int(LightState.RED), int(LightState.YELLOW), int(LightState.GREEN)
 PLAN = 16            # lanes of look-ahead plan per NPC (Town05's longest junction chain is 13 lanes)
 LEVEL_GAP = 2.5      # m: road users further apart in height are on different levels (bridges)
-VEHICLE, WALKER, PROP, NPC = 0, 1, 2, -1     # kinds of lane occupants
 SWEEP_STEP = 0.5     # m between the box positions of a swept-path test ahead of an NPC
 SWEEP_LANES = 8      # plan lanes a short swept path may run through
 CLOCK_TICKS = 10     # ticks between updates of the standing and idle clocks
@@ -326,9 +336,6 @@ class TrafficManager:
         n1, n2 = plan[:, 0], plan[:, 1]
         G = self._G[:, :n] if self._G.shape[1] >= n else self._grow(n)
         V = self._V[:, :n]
-        G.fill(INF)
-        V.fill(0.0)
-        ar = self._arange(n)
 
         # -- occupants of lanes: NPCs, other road users projected onto lanes, and the old lane of
         # NPCs half-way through a lane change
@@ -363,62 +370,17 @@ class TrafficManager:
         else:
             o_lane, o_idx = self._no_lanes, self._no_lanes
             occ_lane, occ_s, occ_rear, occ_v, occ_kind = lane, s, s - self.half_len, v, None
-        order = np.argsort(self._off[occ_lane] + occ_s, kind="stable")
-        sl = occ_lane[order]
-        k_all = len(order)
-        rank = np.empty(k_all, np.int64)
-        rank[order] = self._arange(k_all)
-        # same-lane leader: the next occupant in key order when it is on the same lane
-        nxt = rank[:n] + 1
-        has_next = nxt < k_all
-        nxt = np.minimum(nxt, k_all - 1)
-        lead = order[nxt]
-        has_lead = has_next & (sl[nxt] == lane)
-        G[0] = np.where(has_lead, occ_rear[lead] - front, INF)
-        V[0] = occ_v[lead]
-        # first occupant of every lane (the sentinel row stays empty)
-        first = np.empty(k_all, bool)
-        first[0] = True
-        np.not_equal(sl[1:], sl[:-1], out=first[1:])
-        f_rear = self._f_rear_buf
-        f_rear.fill(INF)
-        f_v = self._f_v_buf
-        fo = order[first]
-        f_rear[sl[first]] = occ_rear[fo]
-        f_v[sl[first]] = occ_v[fo]
-        self._f_rear = f_rear
-        free1 = f_rear[n1] >= INF
-        G[1] = np.where(has_lead, INF, to_end + f_rear[n1])
-        V[1] = f_v[n1]
-        G[2] = np.where(has_lead | ~free1, INF, to_end + self._len[n1] + f_rear[n2])
-        V[2] = f_v[n2]
-        jl_lane = self._jl[lane]
-        on_j = jl_lane >= 0
-        # sibling junction lanes that overlap at their start
-        if self._n_sib:
-            sib_vals = f_rear[net.sib_idx]
-            sib_vals[sib_vals >= net.sib_overlap] = INF
-            f_sib = self._f_sib_buf
-            f_sib[self._sib_lanes] = np.minimum.reduceat(sib_vals, self._sib_starts)
-            own = f_sib[lane]
-            G[3] = np.where(on_j, np.where(own > front, own - front, INF), to_end + f_sib[n1])
-
-        bound_kind = None
+        # leaders on the same lane, the next two plan lanes and sibling junction lanes (rows 0-3); with
+        # other road users, stationary vehicles and props close ahead count by their box (row 4 below),
+        # not by the lane they project onto
+        has_lead, bound_kind = lane_leaders(
+            occ_lane, occ_s, occ_rear, occ_v, self._no_lanes if occ_kind is None else occ_kind, lane, front,
+            to_end, n1, n2, self._len, self._off, self._jl, self._f_rear_buf, self._f_v_buf, self._f_idx_buf,
+            self._f_sib_buf, net.sib_idx, net.sib_overlap, self._sib_lanes, self._sib_starts, G, V, bool(m),
+            cfg.still_speed, cfg.probe_range - 8.0)
+        self._f_rear = self._f_rear_buf
+        on_j = self._jl[lane] >= 0
         if m:
-            # stationary vehicles and props close ahead count by their box (row 4 below), not by the
-            # lane they project onto
-            f_idx = self._f_idx_buf
-            f_idx.fill(0)
-            f_idx[sl[first]] = fo
-            bound_kind = np.full((6, n), NPC)            # the kind behind each row of G (NPC: none)
-            bound_kind[0] = np.where(has_lead, occ_kind[lead], NPC)
-            bound_kind[1] = np.where(f_rear[n1] < INF, occ_kind[f_idx[n1]], NPC)
-            bound_kind[2] = np.where(f_rear[n2] < INF, occ_kind[f_idx[n2]], NPC)
-            lead_kind = bound_kind[:3]
-            by_box = (lead_kind >= VEHICLE) & (lead_kind != WALKER) & (np.abs(V[:3]) < cfg.still_speed) & \
-                (G[:3] < cfg.probe_range - 8.0)
-            if np.count_nonzero(by_box):
-                G[:3][by_box] = INF
             bound_kind[4] = self._probe(G, V, obs, okind)
 
         # -- junction requests, lights, stop signs (row 5: distance to where the NPC must stop).
@@ -433,41 +395,17 @@ class TrafficManager:
         G[5] = self.stop_abs - front
 
         # -- IDM toward min(limit, curvature caps) behind the closest constraint
-        best = G.argmin(axis=0)
-        gap = G[best, ar]
-        lead_v = V[best, ar]
-        if bound_kind is not None:
-            kind = bound_kind[best, ar]
-            static = ((kind == VEHICLE) | (kind == PROP)) & (np.abs(lead_v) < cfg.still_speed) & ~on_j & \
-                (gap < cfg.lc_range)
-            # keep room to pull out when a neighbour lane may take the NPC past the obstacle
-            room = static & self._side[lane]
-            if np.count_nonzero(room):
-                gap = gap - np.where(room, np.minimum(cfg.lc_standoff, np.maximum(
-                    gap - v * v / (2.0 * cfg.b_max) - 0.5, 0.0)), 0.0)
-            self.bound_static, self.bound_kind = static, kind
-            self.bound_t = np.where(static, self.bound_t + dt, 0.0)
+        v_new, ds, static, kind, held = idm_step(
+            G, V, bound_kind, bool(m), v, lane, n1, on_j, to_end, self._cap, self.speed_mult, self._side,
+            self.bound_t, dt, cfg.still_speed, cfg.lc_range, cfg.lc_standoff, cfg.b_max, cfg.b_comf, cfg.s0,
+            cfg.headway, self._idm_k, cfg.a_max)
+        if m:
+            self.bound_static, self.bound_kind, self.bound_t = static, kind, held
             self._any_bound = True
         elif self._any_bound:
             self.bound_static = np.zeros(n, bool)
             self.bound_t = np.zeros(n)
             self._any_bound = False
-        cap1 = self._cap[n1]
-        v0 = np.minimum(self._cap[lane] * self.speed_mult,
-                        np.sqrt(cap1 * cap1 + 2.0 * cfg.b_comf * np.maximum(to_end, 0.0)))
-        v0 = np.maximum(v0, 0.5)
-        s_star = cfg.s0 + np.maximum(0.0, v * (cfg.headway + (v - lead_v) * self._idm_k))
-        ratio = s_star / np.maximum(gap, 0.05)
-        vr = v / v0
-        vr2 = vr * vr
-        acc = cfg.a_max * (1.0 - vr2 * vr2 - ratio * ratio)
-        v_new = np.maximum(v + np.maximum(acc, -cfg.b_max) * dt, 0.0)
-        ds = v_new * dt
-        limit = np.maximum(gap - 0.2, 0.0)
-        clipped = ds > limit
-        if np.count_nonzero(clipped):
-            ds = np.minimum(ds, limit)
-            v_new = np.where(clipped, ds / dt, v_new)
         if self._any_light:
             self._check_red_crossing(front, front + ds, lane, world)
         s_new = s + ds
@@ -510,13 +448,11 @@ class TrafficManager:
             lane = lane_new
         self.lane, self.s, self.v = lane, s_new, v_new
         x, y, z, yaw, curv = net.sample(lane, s_new)
-        yaw = np.mod(yaw + np.pi, 2 * np.pi) - np.pi
-        self._cos, self._sin = c, sn = np.cos(yaw), np.sin(yaw)
-        vx, vy = v_new * c, v_new * sn
+        c, sn, vx, vy = lane_poses(yaw, v_new)           # wraps yaw in place
+        self._cos, self._sin = c, sn
         if lat_any:
             x, y, yaw, vx, vy = self._lateral(dt, v_new * dt, x, y, yaw, vx, vy, c, sn)
-        self.ax, self.ay = (vx - self.vx) / dt, (vy - self.vy) / dt
-        self.yaw_rate = (np.mod(yaw - self.yaw + np.pi, 2 * np.pi) - np.pi) / dt
+        self.ax, self.ay, self.yaw_rate = motion_rates(vx, vy, yaw, self.vx, self.vy, self.yaw, dt)
         self.x, self.y, self.z, self.yaw, self.vx, self.vy, self.curv = x, y, z, yaw, vx, vy, curv
 
         if self.frame % CLOCK_TICKS == 0:

@@ -7,6 +7,9 @@ import numpy as np
 
 from mmfnsim.jit import kernel, maximum, minimum
 
+INF = 1e9
+VEHICLE, WALKER, PROP, NPC = 0, 1, 2, -1     # kinds of lane occupants (as in traffic.py)
+
 
 @kernel
 def probe_pairs(x, y, z, c, sn, curv, lat, half_w, half_len, radius, ox, oy, oz, oyaw, oex, oey, ovx, ovy,
@@ -72,3 +75,149 @@ def nearest_hits(pi, pj, hit, gap, ovx, ovy, kind, c, sn, g_row, v_row, kind_out
             g_row[i] = gap[k]
             v_row[i] = ovx[j] * c[i] + ovy[j] * sn[i]
             kind_out[i] = kind[j]
+
+
+@kernel
+def lane_leaders(occ_lane, occ_s, occ_rear, occ_v, occ_kind, lane, front, to_end, n1, n2, length, offset, jl,
+                 f_rear, f_v, f_idx, f_sib, sib_idx, sib_overlap, sib_lanes, sib_starts, G, V, kinds, still_speed,
+                 box_range):
+    """Rows 0-3 of the constraint table ``G`` (gaps) and ``V`` (leader speeds) of the NPCs (the first
+    ``len(lane)`` occupants): the same-lane leader, the first occupants of the next two plan lanes and of
+    sibling junction lanes.  ``f_rear`` / ``f_v`` / ``f_idx`` / ``f_sib`` (one slot per lane plus a
+    sentinel) are filled with each lane's first occupant.  With ``kinds``, also the kind behind rows 0-2
+    (``bk``, NPC where none), and stationary non-walker occupants closer than ``box_range`` are dropped
+    from rows 0-2 (they count by their box in the probe).  Returns (has_lead, bk)."""
+    n, k_all = len(lane), len(occ_lane)
+    G[:] = INF
+    V[:] = 0.0
+    key = np.empty(k_all)
+    for q in range(k_all):
+        key[q] = offset[occ_lane[q]] + occ_s[q]
+    order = np.argsort(key, kind="mergesort")
+    sl = occ_lane[order]
+    rank = np.empty(k_all, np.int64)
+    for q in range(k_all):
+        rank[order[q]] = q
+    has_lead = np.zeros(n, np.bool_)
+    bk = np.full((6, n), NPC, np.int64)
+    for i in range(n):
+        nxt = rank[i] + 1
+        lead = order[min(nxt, k_all - 1)]
+        has_lead[i] = nxt < k_all and sl[min(nxt, k_all - 1)] == lane[i]
+        if has_lead[i]:
+            G[0, i] = occ_rear[lead] - front[i]
+            if kinds:
+                bk[0, i] = occ_kind[lead]
+        V[0, i] = occ_v[lead]
+    f_rear[:] = INF
+    if kinds:
+        f_idx[:] = 0
+    for q in range(k_all):
+        if q == 0 or sl[q] != sl[q - 1]:
+            f_rear[sl[q]] = occ_rear[order[q]]
+            f_v[sl[q]] = occ_v[order[q]]
+            if kinds:
+                f_idx[sl[q]] = order[q]
+    for i in range(n):
+        r1 = f_rear[n1[i]]
+        if not has_lead[i]:
+            G[1, i] = to_end[i] + r1
+            if r1 >= INF:
+                G[2, i] = to_end[i] + length[n1[i]] + f_rear[n2[i]]
+        V[1, i] = f_v[n1[i]]
+        V[2, i] = f_v[n2[i]]
+    if len(sib_idx):
+        for t in range(len(sib_lanes)):
+            end = sib_starts[t + 1] if t + 1 < len(sib_starts) else len(sib_idx)
+            acc = INF
+            for u in range(sib_starts[t], end):
+                val = f_rear[sib_idx[u]]
+                val = INF if val >= sib_overlap[u] else val
+                acc = val if u == sib_starts[t] else minimum(acc, val)
+            f_sib[sib_lanes[t]] = acc
+        for i in range(n):
+            if jl[lane[i]] >= 0:
+                own = f_sib[lane[i]]
+                G[3, i] = own - front[i] if own > front[i] else INF
+            else:
+                G[3, i] = to_end[i] + f_sib[n1[i]]
+    if kinds:
+        for i in range(n):
+            if f_rear[n1[i]] < INF:
+                bk[1, i] = occ_kind[f_idx[n1[i]]]
+            if f_rear[n2[i]] < INF:
+                bk[2, i] = occ_kind[f_idx[n2[i]]]
+            for r in range(3):
+                kd = bk[r, i]
+                if kd >= VEHICLE and kd != WALKER and abs(V[r, i]) < still_speed and G[r, i] < box_range:
+                    G[r, i] = INF
+    return has_lead, bk
+
+
+@kernel
+def idm_step(G, V, bk, kinds, v, lane, n1, on_j, to_end, cap, speed_mult, side, bound_t, dt, still_speed,
+             lc_range, lc_standoff, b_max, b_comf, s0, headway, idm_k, a_max):
+    """IDM toward min(limit, curvature caps) behind the closest constraint of ``G`` / ``V``, the step
+    clipped so that no NPC passes it.  With ``kinds``, an NPC held by a stationary vehicle or prop within
+    ``lc_range`` (``static``) keeps ``lc_standoff`` of extra room where a neighbour lane may take it past.
+    Returns (new speed, step, static, kind behind the constraint, time held by a static one)."""
+    n = len(v)
+    v_new, ds = np.empty(n), np.empty(n)
+    static = np.zeros(n, np.bool_)
+    kind = np.full(n, NPC, np.int64)
+    held = np.zeros(n)
+    for i in range(n):
+        best = 0
+        for r in range(1, 6):
+            if G[r, i] < G[best, i]:
+                best = r
+        gap, lead_v, vi = G[best, i], V[best, i], v[i]
+        if kinds:
+            kind[i] = bk[best, i]
+            static[i] = (kind[i] == VEHICLE or kind[i] == PROP) and abs(lead_v) < still_speed and not on_j[i] \
+                and gap < lc_range
+            if static[i] and side[lane[i]]:
+                gap = gap - minimum(lc_standoff, maximum(gap - vi * vi / (2.0 * b_max) - 0.5, 0.0))
+            held[i] = bound_t[i] + dt if static[i] else 0.0
+        cap1 = cap[n1[i]]
+        v0 = minimum(cap[lane[i]] * speed_mult[i], np.sqrt(cap1 * cap1 + 2.0 * b_comf * maximum(to_end[i], 0.0)))
+        v0 = maximum(v0, 0.5)
+        s_star = s0 + maximum(0.0, vi * (headway + (vi - lead_v) * idm_k))
+        ratio = s_star / maximum(gap, 0.05)
+        vr = vi / v0
+        vr2 = vr * vr
+        acc = a_max * (1.0 - vr2 * vr2 - ratio * ratio)
+        vn = maximum(vi + maximum(acc, -b_max) * dt, 0.0)
+        step = vn * dt
+        limit = maximum(gap - 0.2, 0.0)
+        if step > limit:
+            step = limit
+            vn = step / dt
+        v_new[i], ds[i] = vn, step
+    return v_new, ds, static, kind, held
+
+
+@kernel
+def lane_poses(yaw, v):
+    """Headings wrapped to [-pi, pi), their cosines and sines, and the velocities along them (in place of
+    ``yaw``; returns c, s, vx, vy)."""
+    n = len(v)
+    c, sn, vx, vy = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    for i in range(n):
+        h = np.mod(yaw[i] + np.pi, 2 * np.pi) - np.pi
+        yaw[i] = h
+        c[i], sn[i] = np.cos(h), np.sin(h)
+        vx[i], vy[i] = v[i] * c[i], v[i] * sn[i]
+    return c, sn, vx, vy
+
+
+@kernel
+def motion_rates(vx, vy, yaw, old_vx, old_vy, old_yaw, dt):
+    """Accelerations and yaw rates over one tick of ``dt``."""
+    n = len(vx)
+    ax, ay, rate = np.empty(n), np.empty(n), np.empty(n)
+    for i in range(n):
+        ax[i] = (vx[i] - old_vx[i]) / dt
+        ay[i] = (vy[i] - old_vy[i]) / dt
+        rate[i] = (np.mod(yaw[i] - old_yaw[i] + np.pi, 2 * np.pi) - np.pi) / dt
+    return ax, ay, rate
