@@ -56,7 +56,10 @@ class Snapshot:
 
     def index_of(self, actor_id: int) -> int:
         """Row of ``actor_id``; raises KeyError when it is not in the snapshot."""
-        hits = np.flatnonzero(self.ids == actor_id)
+        i = int(self.ids.searchsorted(actor_id))       # the World sorts rows by id (ids are unique)
+        if i < len(self.ids) and self.ids[i] == actor_id:
+            return i
+        hits = (self.ids == actor_id).nonzero()[0]
         if hits.size == 0:
             raise KeyError(actor_id)
         return int(hits[0])

@@ -619,13 +619,12 @@ class World:
                         acceleration, angular, extent, light_ids, light_states, self.ego_id)
 
     def _hash_tick(self) -> None:
-        h = self._hasher
-        h.update(np.int64(self.frame).tobytes())
+        parts = [np.int64(self.frame).tobytes()]
         for g in self._groups(props=False):
-            h.update(np.ascontiguousarray(g[0], np.int64).tobytes())
-            for col in (3, 4, 5, 6, 7, 8):
-                h.update(np.ascontiguousarray(g[col], np.float64).tobytes())
-        h.update(self.lights.states.tobytes())
+            parts.append(np.asarray(g[0], np.int64).tobytes())
+            parts.extend(np.asarray(g[col], np.float64).tobytes() for col in (3, 4, 5, 6, 7, 8))
+        parts.append(self.lights.states.tobytes())
+        self._hasher.update(b"".join(parts))      # one update of the same bytes: the same digest
 
     @property
     def trajectory_hash(self) -> str:

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from mmfnsim.jit import kernel
 from mmfnsim.leaderboard.agent import AutonomousAgent
 from mmfnsim.sensors.rig import MMFN_SENSORS
 from mmfnsim.world.control import VehicleControl
@@ -43,21 +44,32 @@ class RouteFollower(AutonomousAgent):
         row = snap.index_of(p.ego_id)
         pos, yaw = snap.position[row, :2], float(snap.yaw[row])
         speed = float(np.hypot(*snap.velocity[row, :2]))
-        route = p.route.positions[:, :2]
-        hi = min(self._cur + 30, len(route))
-        self._cur += int(np.argmin(np.linalg.norm(route[self._cur:hi] - pos, axis=1)))
-        k = len(route) - 1
-        for stop in (self._cur + 32, len(route)):         # the first point beyond the lookahead, near ones first
-            far = np.linalg.norm(route[self._cur:stop] - pos, axis=1) > LOOKAHEAD
-            if far.any():
-                k = self._cur + int(np.argmax(far))
-                break
-        dx, dy = route[k] - pos
+        route = p.route.positions
+        self._cur, k = _pursuit_target(route, self._cur, float(pos[0]), float(pos[1]), LOOKAHEAD)
+        dx, dy = route[k, 0] - pos[0], route[k, 1] - pos[1]
         alpha = math.atan2(dy, dx) - yaw
         alpha = math.atan2(math.sin(alpha), math.cos(alpha))
         wheel = math.atan2(2.0 * WHEELBASE * math.sin(alpha), max(LOOKAHEAD, 1e-3))
-        steer = float(np.clip(-wheel / MAX_STEER_ANGLE, -1.0, 1.0))   # CARLA: positive steer turns right
+        steer = min(max(-wheel / MAX_STEER_ANGLE, -1.0), 1.0)   # CARLA: positive steer turns right
         error = self.target_speed - speed
-        throttle = float(np.clip(0.3 * error + 0.3, 0.0, 0.75)) if error > 0 else 0.0
-        brake = float(np.clip(-0.5 * error, 0.0, 1.0)) if error < -1.0 else 0.0
+        throttle = min(max(0.3 * error + 0.3, 0.0), 0.75) if error > 0 else 0.0
+        brake = min(max(-0.5 * error, 0.0), 1.0) if error < -1.0 else 0.0
         return VehicleControl(throttle=throttle, steer=steer, brake=brake)
+
+
+@kernel
+def _pursuit_target(route, cur, x, y, lookahead):
+    """The route index nearest (x, y) among the 30 from ``cur`` on, and the first index from there whose
+    point lies beyond ``lookahead`` (the last one when none does)."""
+    n = len(route)
+    best, best_d = cur, np.inf
+    for i in range(cur, min(cur + 30, n)):
+        dx, dy = route[i, 0] - x, route[i, 1] - y
+        d = np.sqrt(dx * dx + dy * dy)
+        if d < best_d:
+            best, best_d = i, d
+    for i in range(best, n):
+        dx, dy = route[i, 0] - x, route[i, 1] - y
+        if np.sqrt(dx * dx + dy * dy) > lookahead:
+            return best, i
+    return best, n - 1
