@@ -11,6 +11,7 @@ only the first run after an install pays the compilation (a few seconds).
 from __future__ import annotations
 
 import numba
+import numpy as np
 
 
 def kernel(fn):
@@ -28,3 +29,20 @@ def maximum(a, b):
 def minimum(a, b):
     """``np.minimum`` of two floats inside kernels (nan propagates; of two equal values, ``b``)."""
     return a if a < b or a != a else b
+
+
+@kernel
+def interp(x, xp, fp):
+    """``np.interp`` of one float inside kernels (the same arithmetic as numpy's)."""
+    n = len(xp)
+    if np.isnan(x):
+        return x
+    if x < xp[0]:
+        return fp[0]
+    if x >= xp[n - 1]:
+        return fp[n - 1]
+    j = np.searchsorted(xp, x, side="right") - 1
+    if xp[j] == x:
+        return fp[j]
+    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
+    return slope * (x - xp[j]) + fp[j]

@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mmfnsim.jit import kernel, maximum, minimum
+from mmfnsim.jit import interp, kernel, maximum, minimum
 
 GRAVITY = 9.81
 AIR_DENSITY = 1.225
@@ -188,23 +188,6 @@ def _rate_limit(current, target, rise, fall, dt):
 
 
 @kernel
-def _interp(x, xp, fp):
-    """``np.interp`` of one value (the same arithmetic as numpy's)."""
-    n = len(xp)
-    if np.isnan(x):
-        return x
-    if x < xp[0]:
-        return fp[0]
-    if x >= xp[n - 1]:
-        return fp[n - 1]
-    j = np.searchsorted(xp, x, side="right") - 1
-    if xp[j] == x:
-        return fp[j]
-    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
-    return slope * (x - xp[j]) + fp[j]
-
-
-@kernel
 def _bicycle(yaw, v, v_lat, steer_s, throttle_s, brake_s, throttle, steer, brake, hand_brake, reverse, table,
              rates, curve_x, curve_y, dt):
     """:func:`step_bicycle` per vehicle: rate-limited inputs, drive and resistances, the bicycle's yaw rate
@@ -235,7 +218,7 @@ def _bicycle(yaw, v, v_lat, steer_s, throttle_s, brake_s, throttle, steer, brake
         v_new = np.sign(v_drive) * maximum(abs(v_drive) - resist * dt, 0.0)
         # lateral slide left over from impacts decays with tyre friction
         lat = np.sign(v_lat[r]) * maximum(abs(v_lat[r]) - mu_lateral * GRAVITY * dt, 0.0)
-        factor = _interp(abs(v_new) * 3.6, curve_x, curve_y)
+        factor = interp(abs(v_new) * 3.6, curve_x, curve_y)
         tan_d = np.tan(-st * max_steer * factor)     # positive steer = right = clockwise
         beta = np.arctan(rear_axle_offset / wheelbase * tan_d)
         yaw_rate = v_new * np.cos(beta) * tan_d / wheelbase

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import shapely
 
+from mmfnsim.jit import interp, kernel, maximum
 from mmfnsim.leaderboard.scenarios.paths import ScenarioSetupError
 from mmfnsim.world.blueprints import get_blueprint
 from mmfnsim.world.control import VehicleControl
@@ -51,18 +52,21 @@ def lane_obstacle(snap: Snapshot, row: int, extension: float = 3.0, margin: floa
 
     The box is moved forward by ``(extension - 1) * extent_x`` and both boxes grow by ``margin``.
     """
-    x, y = float(snap.position[row, 0]), float(snap.position[row, 1])
-    yaw = float(snap.yaw[row])
-    ex, ey = float(snap.extent[row, 0]), float(snap.extent[row, 1])
-    cx = x + math.cos(yaw) * (extension - 1.0) * ex
-    cy = y + math.sin(yaw) * (extension - 1.0) * ex
-    dist = np.hypot(snap.position[:, 0] - x, snap.position[:, 1] - y)
-    near = (snap.kinds == int(ActorKind.VEHICLE)) & (dist < radius)
-    near[row] = False
-    for k in np.flatnonzero(near).tolist():
-        ox, oy = float(snap.position[k, 0]), float(snap.position[k, 1])
-        if box_overlap_scalar(cx, cy, yaw, margin * ex * extension, margin * ey, ox, oy, float(snap.yaw[k]),
-                              margin * float(snap.extent[k, 0]), margin * float(snap.extent[k, 1])):
+    return _lane_obstacle(snap.position, snap.yaw, snap.extent, snap.kinds, row, int(ActorKind.VEHICLE), extension,
+                          margin, radius)
+
+
+@kernel
+def _lane_obstacle(position, yaw, extent, kinds, row, vehicle, extension, margin, radius):
+    x, y, h = position[row, 0], position[row, 1], yaw[row]
+    ex, ey = extent[row, 0], extent[row, 1]
+    cx = x + math.cos(h) * (extension - 1.0) * ex
+    cy = y + math.sin(h) * (extension - 1.0) * ex
+    for k in range(len(kinds)):
+        if k == row or kinds[k] != vehicle or not np.hypot(position[k, 0] - x, position[k, 1] - y) < radius:
+            continue
+        if box_overlap_scalar(cx, cy, h, margin * ex * extension, margin * ey, position[k, 0], position[k, 1],
+                              yaw[k], margin * extent[k, 0], margin * extent[k, 1]):
             return True
     return False
 
@@ -208,23 +212,20 @@ class LaneFollower:
         lookahead = min(max(2.0 + 0.6 * v, 4.0), 15.0)
         self._extend(max(lookahead, v * v / 6.0, 20.0) + 5.0)
         pts = np.array(self._pts, float)
-        near = pts[: min(len(pts), 30)]
-        k = int(np.argmin(np.hypot(near[:, 0] - x, near[:, 1] - y)))
+        k, ahead = _follow_target(pts, x, y, lookahead)
         if k > 0:
             del self._pts[:k]
             pts = pts[k:]
-        dist = np.hypot(pts[:, 0] - x, pts[:, 1] - y)
-        ahead = np.flatnonzero(dist >= lookahead)
-        if not ahead.size:
+        if ahead < 0:
             if self.ended:
                 return VehicleControl(brake=1.0)
-            ahead = np.array([len(pts) - 1])
-        tx, ty = pts[int(ahead[0]), :2]
+            ahead = len(pts) - 1
+        tx, ty = pts[ahead, 0], pts[ahead, 1]
         alpha = math.atan2(ty - y, tx - x) - yaw
         alpha = math.atan2(math.sin(alpha), math.cos(alpha))
         wheel = math.atan2(2.0 * self.wheelbase * math.sin(alpha), lookahead)
-        factor = float(np.interp(v * 3.6, self._curve_x, self._curve_y))
-        steer = float(np.clip(-wheel / (self.max_steer * factor), -MAX_STEER, MAX_STEER))
+        factor = interp(v * 3.6, self._curve_x, self._curve_y)
+        steer = min(max(-wheel / (self.max_steer * factor), -MAX_STEER), MAX_STEER)
         target = min(self.target_speed, self._curve_cap(pts, v))
         if self.avoid_collision and lane_obstacle(snap, row):
             self._integral = 0.0
@@ -232,7 +233,7 @@ class LaneFollower:
         err = target - v
         u = KP * err + KI * self._integral
         if 0.0 < u < MAX_THROTTLE or (u >= MAX_THROTTLE and err < 0) or (u <= 0.0 and err > 0):
-            self._integral = float(np.clip(self._integral + err * dt, -2.0, 2.0))   # no wind-up when saturated
+            self._integral = min(max(self._integral + err * dt, -2.0), 2.0)   # no wind-up when saturated
         if u >= 0.0:
             return VehicleControl(throttle=float(min(u, MAX_THROTTLE)), steer=steer)
         return VehicleControl(throttle=0.0, steer=steer, brake=float(min(-u, MAX_BRAKE)))
@@ -242,9 +243,7 @@ class LaneFollower:
         horizon = int(min(len(pts), v * v / 6.0 + 6.0))
         if horizon < 3:
             return self.target_speed
-        dyaw = np.abs(np.remainder(np.diff(pts[:horizon, 2]) + np.pi, 2 * np.pi) - np.pi)
-        ds = np.maximum(np.hypot(np.diff(pts[:horizon, 0]), np.diff(pts[:horizon, 1])), 1e-3)
-        kappa = float((dyaw / ds).max())
+        kappa = _max_curvature(pts, horizon)
         if kappa < 1e-4:
             return self.target_speed
         return math.sqrt(self.lateral_accel / kappa)
@@ -254,6 +253,32 @@ class LaneFollower:
         if c is not None and int(self.id) in self.world.actors:
             self.world.apply_control(self.id, c)
         return c
+
+
+@kernel
+def _follow_target(pts, x, y, lookahead):
+    """The point nearest (x, y) among the first 30 of ``pts`` and, counted from there, the first point at
+    least ``lookahead`` away (-1 when none is)."""
+    k, best = 0, np.inf
+    for i in range(min(len(pts), 30)):
+        d = np.hypot(pts[i, 0] - x, pts[i, 1] - y)
+        if d < best:
+            k, best = i, d
+    for i in range(k, len(pts)):
+        if np.hypot(pts[i, 0] - x, pts[i, 1] - y) >= lookahead:
+            return k, i - k
+    return k, -1
+
+
+@kernel
+def _max_curvature(pts, horizon):
+    """The largest heading change per metre between consecutive points of ``pts[:horizon]`` (x, y, yaw)."""
+    kappa = -np.inf
+    for i in range(horizon - 1):
+        dyaw = abs(np.remainder(pts[i + 1, 2] - pts[i, 2] + np.pi, 2 * np.pi) - np.pi)
+        ds = maximum(np.hypot(pts[i + 1, 0] - pts[i, 0], pts[i + 1, 1] - pts[i, 1]), 1e-3)
+        kappa = max(kappa, dyaw / ds)
+    return kappa
 
 
 def spawn_crossing_vehicle(world: World, town: Town, pose_xy_yaw, rng: np.random.Generator,
