@@ -245,7 +245,7 @@ class LaneNetwork:
         ``yaw`` is unwrapped (continuous along a lane); wrap it before reporting.
         """
         lane, s = np.asarray(lane, np.int64), np.asarray(s, float)
-        out = _sample(lane.ravel(), s.ravel(), self.key, self._seg, self.length, self.offset, self.start,
+        out = sample_lanes(lane.ravel(), s.ravel(), self.key, self._seg, self.length, self.offset, self.start,
                       self._last_seg)
         return out if lane.ndim == 1 else tuple(a.reshape(lane.shape) for a in out)
 
@@ -333,7 +333,7 @@ class LaneNetwork:
 
 
 @kernel
-def _sample(lane, s, key, seg, length, offset, start, last):
+def sample_lanes(lane, s, key, seg, length, offset, start, last):
     """:meth:`LaneNetwork.sample` per point: the lane's segment under ``s``, linearly interpolated."""
     n = len(lane)
     x, y, z, yaw, curv = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)

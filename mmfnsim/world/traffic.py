@@ -50,7 +50,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mmfnsim.world.overlaps import boxes_overlap
 from mmfnsim.world.snapshot import LightState
 from mmfnsim.world.traffic_kernels import (
     INF,
@@ -64,6 +63,7 @@ from mmfnsim.world.traffic_kernels import (
     motion_rates,
     nearest_hits,
     probe_pairs,
+    swept_hits,
 )
 
 JUNCTION_HORIZON = 40.0   # m: NPCs farther from a junction entrance skip the junction rules
@@ -523,25 +523,6 @@ class TrafficManager:
         nearest_hits(pi, pj, hit, gp, ovx, ovy, okind, c, sn, G[4], V[4], kind_out)
         return kind_out
 
-    def _ahead(self, rows: np.ndarray, d: np.ndarray, lanes_deep: int):
-        """Box-centre poses (x, y, yaw, valid) at distances ``d`` (R, K) ahead of ``rows`` along their
-        lane plans (lane-change offsets converging as the NPCs will move)."""
-        lanes = np.column_stack([self.lane[rows], self.plan[rows, :lanes_deep - 1]])
-        s0 = self.s[rows]
-        ends = np.cumsum(self._len[lanes], axis=1) - s0[:, None]        # distance to each lane's end
-        idx = np.minimum((d[:, :, None] > ends[:, None, :]).sum(axis=2), lanes_deep - 1)
-        lane_at = np.take_along_axis(lanes, idx, axis=1)
-        start = np.where(idx == 0, -s0[:, None], np.take_along_axis(ends, np.maximum(idx - 1, 0), axis=1))
-        valid = (lane_at >= 0) & (d <= ends[:, -1:])
-        lane_at = np.where(valid, lane_at, self.lane[rows][:, None])
-        x, y, _, yaw, _ = self.net.sample(lane_at.ravel(), (d - start).ravel())
-        x, y, yaw = x.reshape(d.shape), y.reshape(d.shape), yaw.reshape(d.shape)
-        lat = self.lat[rows]
-        if np.count_nonzero(lat):
-            off = np.sign(lat)[:, None] * np.maximum(np.abs(lat)[:, None] - d * self._tan_lc, 0.0)
-            x, y = x - np.sin(yaw) * off, y + np.cos(yaw) * off
-        return x, y, yaw, valid
-
     def _sweep_cached(self, slot, rows, cols, ox, oy, oyaw, oex, oey, reach, capped) -> np.ndarray:
         """:meth:`_sweep` of NPC ``rows`` against obstacles ``cols``, reusing the result of the same caller
         (``slot``) from an earlier tick while the NPC keeps its lane, plan and offset and the obstacle
@@ -582,27 +563,13 @@ class TrafficManager:
     def _sweep(self, rows, ox, oy, oyaw, oex, oey, reach) -> np.ndarray:
         """Distance ahead (along the plan) of the first pose of each NPC in ``rows`` whose box, widened
         by ``path_margin``, overlaps the given box (one box per row); INF when none within ``reach``
-        (a scalar or one per row).
-
-        Poses closer than the straight-line distance minus both radii cannot touch the box, so the
-        poses start there, and only those whose circles meet go through the box test.
-        """
-        reach = np.broadcast_to(np.asarray(reach, float), rows.shape)
-        rsum = self.radius[rows] + self.cfg.path_margin + np.hypot(oex, oey)
-        dist = np.hypot(ox - self.x[rows], oy - self.y[rows])
-        start = SWEEP_STEP * np.floor(np.maximum(dist - rsum - np.abs(self.lat[rows]), 0.0) / SWEEP_STEP)
-        k = max(int(np.ceil(float((reach - start).max()) / SWEEP_STEP)), 1)
-        d = start[:, None] + SWEEP_STEP * np.arange(1, k + 1)[None, :]
-        deep = SWEEP_LANES if float(d[:, -1].max()) <= 2.0 * self.cfg.probe_range else PLAN
-        x, y, yaw, valid = self._ahead(rows, d, deep)
-        valid &= (d <= reach[:, None]) & ((x - ox[:, None]) ** 2 + (y - oy[:, None]) ** 2 <= rsum[:, None] ** 2)
-        hit = np.zeros(d.shape, bool)
-        qi, qk = valid.nonzero()
-        if qi.size:
-            hit[qi, qk] = boxes_overlap(x[qi, qk], y[qi, qk], yaw[qi, qk], self.half_len[rows][qi],
-                                        self.half_w[rows][qi] + self.cfg.path_margin, ox[qi], oy[qi], oyaw[qi],
-                                        oex[qi], oey[qi])
-        return np.where(hit.any(axis=1), d[np.arange(len(rows)), np.argmax(hit, axis=1)], INF)
+        (a scalar or one per row).  See :func:`~mmfnsim.world.traffic_kernels.swept_hits`."""
+        net = self.net
+        reach = np.ascontiguousarray(np.broadcast_to(np.asarray(reach, float), rows.shape))
+        return swept_hits(rows, ox, oy, oyaw, oex, oey, reach, self.x, self.y, self.s, self.lat, self.lane,
+                          self.plan, self.radius, self.half_len, self.half_w, self._len, net.key, net._seg,
+                          net.offset, net.start, net._last_seg, self.cfg.path_margin, SWEEP_STEP, self._tan_lc,
+                          2.0 * self.cfg.probe_range, SWEEP_LANES)
 
     # -- lane changes ---------------------------------------------------------------------------
     def _lateral(self, dt, ds, x, y, yaw, vx, vy, c, sn):

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from mmfnsim.jit import kernel, maximum, minimum
+from mmfnsim.world.lanes import sample_lanes
 
 INF = 1e9
 VEHICLE, WALKER, PROP, NPC = 0, 1, 2, -1     # kinds of lane occupants (as in traffic.py)
@@ -221,3 +222,88 @@ def motion_rates(vx, vy, yaw, old_vx, old_vy, old_yaw, dt):
         ay[i] = (vy[i] - old_vy[i]) / dt
         rate[i] = (np.mod(yaw[i] - old_yaw[i] + np.pi, 2 * np.pi) - np.pi) / dt
     return ax, ay, rate
+
+
+@kernel
+def box_overlap_sat(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb):
+    """:func:`mmfnsim.world.overlaps.boxes_overlap` of one pair, with its arithmetic (the four axes of both boxes)."""
+    ca, sa, cb, sb = np.cos(yawa), np.sin(yawa), np.cos(yawb), np.sin(yawb)
+    dx, dy = xb - xa, yb - ya
+    for axis in range(4):
+        if axis == 0:
+            ux, uy = ca, sa
+        elif axis == 1:
+            ux, uy = -sa, ca
+        elif axis == 2:
+            ux, uy = cb, sb
+        else:
+            ux, uy = -sb, cb
+        proj_d = abs(dx * ux + dy * uy)
+        ra = exa * abs(ca * ux + sa * uy) + eya * abs(-sa * ux + ca * uy)
+        rb = exb * abs(cb * ux + sb * uy) + eyb * abs(-sb * ux + cb * uy)
+        if proj_d > ra + rb:
+            return False
+    return True
+
+
+@kernel
+def swept_hits(rows, ox, oy, oyaw, oex, oey, reach, x, y, s, lat, lane, plan, radius, half_len, half_w, length,
+               key, seg, offset, start, last, path_margin, step, tan_lc, short_range, short_lanes):
+    """For each NPC of ``rows`` and its box (one per row): the distance ahead along its lane plan of the first of
+    its box poses, every ``step`` m, that overlaps the box widened by ``path_margin`` (INF when none within
+    ``reach``).  Poses start where the straight-line distance less both radii allows a touch; all rows take
+    as many poses as the farthest needs, through ``short_lanes`` plan lanes when the last pose lies within
+    ``short_range``, else through the whole plan.  The lane-change offset converges as the NPC will drive."""
+    n = len(rows)
+    rsum, first = np.empty(n), np.empty(n)
+    top = -np.inf
+    for q in range(n):
+        r = rows[q]
+        rsum[q] = radius[r] + path_margin + np.hypot(oex[q], oey[q])
+        dist = np.hypot(ox[q] - x[r], oy[q] - y[r])
+        first[q] = step * np.floor(maximum(dist - rsum[q] - abs(lat[r]), 0.0) / step)
+        top = max(top, reach[q] - first[q])
+    k = max(int(np.ceil(top / step)), 1)
+    far = -np.inf
+    for q in range(n):
+        far = max(far, first[q] + step * k)
+    deep = short_lanes if far <= short_range else plan.shape[1]
+    out = np.full(n, INF)
+    ends = np.empty(deep)
+    lanes = np.empty(deep, np.int64)
+    one_lane = np.empty(1, np.int64)
+    one_s = np.empty(1)
+    for q in range(n):
+        r = rows[q]
+        lanes[0] = lane[r]
+        for c in range(1, deep):
+            lanes[c] = plan[r, c - 1]
+        acc = 0.0
+        for c in range(deep):
+            acc = length[lanes[c]] if c == 0 else acc + length[lanes[c]]
+            ends[c] = acc - s[r]
+        for j in range(1, k + 1):
+            d = first[q] + step * j
+            if d > reach[q]:
+                break
+            idx = 0
+            for c in range(deep):
+                if d > ends[c]:
+                    idx += 1
+            idx = min(idx, deep - 1)
+            lane_at = lanes[idx]
+            if not (lane_at >= 0 and d <= ends[deep - 1]):
+                continue
+            one_lane[0], one_s[0] = lane_at, d - (-s[r] if idx == 0 else ends[idx - 1])
+            px, py, _, pyaw, _ = sample_lanes(one_lane, one_s, key, seg, length, offset, start, last)
+            bx, by, byaw = px[0], py[0], pyaw[0]
+            if lat[r] != 0.0:
+                off = np.sign(lat[r]) * maximum(abs(lat[r]) - d * tan_lc, 0.0)
+                bx, by = bx - np.sin(byaw) * off, by + np.cos(byaw) * off
+            if (bx - ox[q]) ** 2 + (by - oy[q]) ** 2 > rsum[q] ** 2:
+                continue
+            if box_overlap_sat(bx, by, byaw, half_len[r], half_w[r] + path_margin, ox[q], oy[q], oyaw[q], oex[q],
+                               oey[q]):
+                out[q] = d
+                break
+    return out
