@@ -531,33 +531,34 @@ class TrafficManager:
         key = np.column_stack([self.ids[rows].astype(float), cols.astype(float), self.lane[rows].astype(float),
                                self.plan[rows, :4].astype(float), self.lat[rows], np.round(ox[cols], 2),
                                np.round(oy[cols], 2), np.round(oyaw[cols], 3)])
-        kv = np.ascontiguousarray(key).view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
-        s_now = self.s[rows]
-        out = np.full(len(rows), np.nan)
-        prev = self._sweep_memo.get(slot)
-        if prev is not None and len(prev[0]):
-            pk, ps, pd, pc = prev
-            if len(pk) == len(kv) and (pk == kv).all():          # the same pairs as last time
-                found, at = np.ones(len(kv), bool), self._arange(len(kv))
-            else:
-                found = np.isin(kv, pk)
-                order = np.argsort(pk)
-                at = order[np.searchsorted(pk[order], kv[found])]
-            if found.any():
-                d = pd[at] - (s_now[found] - ps[at])
-                keep = np.where(pd[at] < INF, d >= SWEEP_STEP, ~pc[at])
-                out[found.nonzero()[0][keep]] = np.where(pd[at] < INF, d, INF)[keep]
-        todo = np.isnan(out).nonzero()[0]
-        ref_s, ref_d = s_now.copy(), out.copy()
-        ref_c = np.broadcast_to(np.asarray(capped, bool), rows.shape).copy()
-        if todo.size:
-            c = cols[todo]
-            out[todo] = ref_d[todo] = self._sweep(rows[todo], ox[c], oy[c], oyaw[c], oex[c], oey[c], reach[todo])
-        if todo.size < len(rows):                        # results from the memo keep their reference
-            idx = found.nonzero()[0]
-            old = np.isin(idx, todo, invert=True)
-            ref_s[idx[old]], ref_d[idx[old]], ref_c[idx[old]] = ps[at][old], pd[at][old], pc[at][old]
-        self._sweep_memo[slot] = (kv, ref_s, ref_d, ref_c)
+        keys = np.ascontiguousarray(key).view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel().tolist()
+        s_now = self.s[rows].tolist()
+        capped = np.broadcast_to(np.asarray(capped, bool), rows.shape).tolist()
+        prev = self._sweep_memo.get(slot, {})
+        memo: dict[bytes, tuple[float, float, bool]] = {}      # key -> (s, distance, capped) when swept
+        out = np.empty(len(rows))
+        todo = []
+        for q, kq in enumerate(keys):
+            hit = prev.get(kq)
+            if hit is not None:
+                ps, pd, pc = hit
+                if pd < INF and pd - (s_now[q] - ps) >= SWEEP_STEP:
+                    out[q] = pd - (s_now[q] - ps)
+                    memo[kq] = hit
+                    continue
+                if pd >= INF and not pc:
+                    out[q] = INF
+                    memo[kq] = hit
+                    continue
+            todo.append(q)
+        if todo:
+            t = np.array(todo)
+            c = cols[t]
+            found = self._sweep(rows[t], ox[c], oy[c], oyaw[c], oex[c], oey[c], reach[t])
+            for q, d in zip(todo, found.tolist()):
+                out[q] = d
+                memo[keys[q]] = (s_now[q], d, capped[q])
+        self._sweep_memo[slot] = memo
         return out
 
     def _sweep(self, rows, ox, oy, oyaw, oex, oey, reach) -> np.ndarray:
