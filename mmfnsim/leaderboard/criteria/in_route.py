@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from mmfnsim.jit import kernel
 from mmfnsim.leaderboard.criteria.base import Criterion, Status, TickState, carla_location_text, route_arrays
 from mmfnsim.leaderboard.dense_route import DenseRoute
 from mmfnsim.leaderboard.statistics import Infraction
@@ -38,10 +39,8 @@ class InRouteTest(Criterion):
             return self._result(Status.FAILURE)
         loc = np.asarray(tick.ego_location, dtype=float)
         cur = self.current_index
-        rel = self._xy[cur:min(cur + self.WINDOW_SIZE + 1, self._n)] - loc[:2]
-        dist = np.sqrt(rel[:, 0] ** 2 + rel[:, 1] ** 2)
-        k = len(dist) - 1 - int(np.argmin(dist[::-1]))     # the last minimum: ties go to the later index
-        closest, shortest = cur + k, float(dist[k])
+        closest, shortest = _nearest_in_window(self._xy, cur, min(cur + self.WINDOW_SIZE + 1, self._n),
+                                               float(loc[0]), float(loc[1]))
         off_route = True
         if shortest < self.offroad_max:
             off_route = False
@@ -57,3 +56,15 @@ class InRouteTest(Criterion):
         self.failed = True
         self.events.append(Infraction("route_dev", f"Agent deviated from the route at {carla_location_text(loc)}"))
         return self._result(Status.FAILURE)
+
+
+@kernel
+def _nearest_in_window(xy, lo, hi, x, y):
+    """The route point of [lo, hi) nearest (x, y) (ties go to the later index) and its distance."""
+    best, best_d = lo, np.inf
+    for i in range(lo, hi):
+        dx, dy = xy[i, 0] - x, xy[i, 1] - y
+        d = np.sqrt(dx * dx + dy * dy)
+        if d <= best_d:
+            best, best_d = i, d
+    return best, best_d

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mmfnsim.jit import kernel
 from mmfnsim.leaderboard.criteria.base import Criterion, Status, TickState, carla_location_text
 from mmfnsim.leaderboard.statistics import Infraction
 from mmfnsim.map import LaneType, Signal, Town
@@ -85,7 +86,7 @@ class RunningRedLightTest(Criterion):
         if not self._ids:
             return self._result(Status.RUNNING)
         loc = np.asarray(tick.ego_location, dtype=float)
-        near = np.flatnonzero(np.linalg.norm(self._centers - loc, axis=1) <= self.DISTANCE_LIGHT)
+        near = _within(self._centers, loc, self.DISTANCE_LIGHT)
         if near.size == 0:
             return self._result(Status.RUNNING)
         fwd = tick.ego_forward[:2]
@@ -113,3 +114,14 @@ class RunningRedLightTest(Criterion):
                     "red_light", f"Agent ran a red light {light_id} at {carla_location_text(self._positions[j])}"))
                 self.last_red_light_id = light_id
         return self._result(Status.RUNNING)
+
+
+@kernel
+def _within(points, loc, radius):
+    """Indices of the (N, 3) ``points`` within ``radius`` of ``loc`` (3D)."""
+    out = []
+    for i in range(len(points)):
+        dx, dy, dz = points[i, 0] - loc[0], points[i, 1] - loc[1], points[i, 2] - loc[2]
+        if np.sqrt(dx * dx + dy * dy + dz * dz) <= radius:
+            out.append(i)
+    return np.array(out, np.int64)
