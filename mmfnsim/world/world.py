@@ -587,7 +587,7 @@ class World:
         if groups:
             raw = np.concatenate([g[0] for g in groups]).astype(np.int64)
             lay = self._snapshot_layout
-            if lay is None or not np.array_equal(lay[0], raw):   # actors came or went: sort them anew
+            if lay is None or len(lay[0]) != len(raw) or not (lay[0] == raw).all():   # actors came or went: sort anew
                 order = np.argsort(raw, kind="stable")
                 type_ids = [t for g in groups for t in g[1]]
                 kinds = np.concatenate([np.full(len(g[0]), int(g[2]), np.int8) for g in groups])[order]
@@ -596,13 +596,10 @@ class World:
                     a.setflags(write=False)
                 lay = self._snapshot_layout = (raw, order, ids, tuple(type_ids[i] for i in order), kinds)
             _, order, ids, type_ids, kinds = lay
-            state = np.concatenate([np.column_stack(g[3:12]) for g in groups])[order]  # x y z yaw vx vy ax ay wz
-            position = np.ascontiguousarray(state[:, 0:3])
-            yaw = np.ascontiguousarray(state[:, 3])
-            zeros = np.zeros((len(ids), 1))
-            velocity = np.hstack([state[:, 4:6], zeros])
-            acceleration = np.hstack([state[:, 6:8], zeros])
-            angular = np.hstack([zeros, zeros, state[:, 8:9]])
+            state = np.concatenate([np.array(g[3:12]) for g in groups], axis=1)[:, order]  # x y z yaw vx vy ax ay wz
+            position, yaw = np.ascontiguousarray(state[0:3].T), state[3]
+            velocity, acceleration, angular = np.zeros((3, len(ids), 3))
+            velocity[:, :2], acceleration[:, :2], angular[:, 2] = state[4:6].T, state[6:8].T, state[8]
             extent = np.concatenate([g[12] for g in groups])[order]
         else:
             ids = np.zeros(0, np.int64)
