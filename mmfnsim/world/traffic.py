@@ -58,6 +58,8 @@ from mmfnsim.world.traffic_kernels import (
     VEHICLE,
     WALKER,
     idm_step,
+    junction_holds,
+    junction_stops,
     lane_leaders,
     lane_poses,
     motion_rates,
@@ -67,7 +69,6 @@ from mmfnsim.world.traffic_kernels import (
 )
 
 JUNCTION_HORIZON = 40.0   # m: NPCs farther from a junction entrance skip the junction rules
-RED, YELLOW, GREEN = int(LightState.RED), int(LightState.YELLOW), int(LightState.GREEN)
 PLAN = 16            # lanes of look-ahead plan per NPC (Town05's longest junction chain is 13 lanes)
 LEVEL_GAP = 2.5      # m: road users further apart in height are on different levels (bridges)
 SWEEP_STEP = 0.5     # m between the box positions of a swept-path test ahead of an NPC
@@ -719,48 +720,16 @@ class TrafficManager:
         of the non-NPC road users on lanes, or None.
         """
         cfg = self.cfg
-        near = (self._jl[n1] >= 0) & ~on_j & (to_end < JUNCTION_HORIZON + self.v * self.v * self._brake_k)
-        if rows is None:
-            self.stop_abs.fill(INF)
-            self.light_hold.fill(False)
-            if self._dead_ends:
-                self.stop_abs = np.where(n1 < 0, np.maximum(front + to_end, front), self.stop_abs)
-            k = near.nonzero()[0]
-        else:
-            self.stop_abs[rows] = np.where(n1[rows] < 0, np.maximum(front[rows] + to_end[rows], front[rows]), INF)
-            self.light_hold[rows] = False
-            k = rows[near[rows]]
+        k, res0, must_hold, sign_hold, before_line, has_light, to_stop, te, fr, may = junction_holds(
+            self._no_lanes if rows is None else rows, rows is None, self._dead_ends, n1, on_j, front, to_end, self.v,
+            self.lane, self._jl, self.res, self.still_t, has_lead, self.sign_done, self.stopped_for, self.wait_since,
+            self.stop_abs, self.light_hold, self.light_of_lane, self.stop_of_lane, self.sign_of_lane,
+            world.lights.states_ext, self.frame, dt, JUNCTION_HORIZON, self._brake_k, cfg.stale_reservation,
+            cfg.stop_sign_wait, cfg.headway, cfg.request_margin)
         if not k.size:
             return
-        lane, v, fr, te = self.lane[k], self.v[k], front[k], to_end[k]
-        res0 = self.res[k, 0]
-        light = self.light_of_lane[lane]
-        has_light = light >= 0
-        to_stop = self.stop_of_lane[lane] - fr
-        lstate = world.lights.states_ext[light]            # light -1 -> GREEN sentinel
-        comfortable = to_stop > v * v * self._brake_k + 0.5
-        before_line = to_stop > -0.05
-        # a red light (or a yellow one it can still stop for) cancels a reservation before the line
-        must_hold = before_line & ((lstate == RED) | ((lstate == YELLOW) & comfortable))
-        self.light_hold[k] = must_hold
-        # ... and so does standing before the entrance for a while (whatever holds the NPC, others go)
-        revoke = (must_hold | (self.still_t[k] >= cfg.stale_reservation)) & res0
-        if np.count_nonzero(revoke):
-            self.res[k[revoke]] = False
-            res0 = res0 & ~revoke
-        sign_hold = self.sign_of_lane[lane] & ~self.sign_done[k]
-        if np.count_nonzero(sign_hold):
-            at_line = sign_hold & (to_stop < 3.0) & (v < 0.1)
-            self.stopped_for[k] = np.where(at_line, self.stopped_for[k] + dt, 0.0)
-            done = at_line & (self.stopped_for[k] >= cfg.stop_sign_wait)
-            self.sign_done[k] |= done
-            sign_hold &= ~done
-        wants = ~res0 & ~has_lead[k] & (te < v * (v * self._brake_k + 2.0 * cfg.headway) + cfg.request_margin)
-        fresh = wants & (self.wait_since[k] < 0)
-        self.wait_since[k[fresh]] = self.frame
         # requests are weighed every other tick; only those their light and sign allow
         if self.frame % 2 == 0:
-            may = wants & ~must_hold & ~sign_hold & ((lstate == GREEN) | ~comfortable)
             req = k[may]
             if req.size:
                 ok, exit_blocked = self._grant(req, jobs, dt)
@@ -775,9 +744,7 @@ class TrafficManager:
                     self.wait_since[granted] = -1
                     self.still_t[granted] = 0.0
                     res0 = self.res[k, 0]
-        hold = ~res0 | must_hold | sign_hold
-        line = np.where(before_line & (has_light | sign_hold), to_stop, te)
-        self.stop_abs[k] = np.where(hold, fr + np.maximum(line, 0.0), INF)
+        junction_stops(k, res0, must_hold, sign_hold, before_line, has_light, to_stop, te, fr, self.stop_abs)
 
     def _grant(self, req, jobs, dt):
         """Which junction requests (lights and signs already allow them) may go now, and which wait

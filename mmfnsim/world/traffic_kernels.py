@@ -7,8 +7,10 @@ import numpy as np
 
 from mmfnsim.jit import kernel, maximum, minimum
 from mmfnsim.world.lanes import sample_lanes
+from mmfnsim.world.snapshot import LightState
 
 INF = 1e9
+RED, YELLOW, GREEN = int(LightState.RED), int(LightState.YELLOW), int(LightState.GREEN)
 VEHICLE, WALKER, PROP, NPC = 0, 1, 2, -1     # kinds of lane occupants (as in traffic.py)
 
 
@@ -307,3 +309,92 @@ def swept_hits(rows, ox, oy, oyaw, oex, oey, reach, x, y, s, lat, lane, plan, ra
                 out[q] = d
                 break
     return out
+
+
+@kernel
+def junction_holds(rows, full, dead_ends, n1, on_j, front, to_end, v, lane, jl, res, still_t, has_lead, sign_done,
+                   stopped_for, wait_since, stop_abs, light_hold, light_of_lane, stop_of_lane, sign_of_lane, states_ext,
+                   frame, dt, horizon, brake_k, stale_reservation, stop_sign_wait, headway, request_margin):
+    """The light and stop-sign part of the junction rules (``TrafficManager._junction_rules``), in place on
+    ``stop_abs`` / ``light_hold`` / ``res`` / ``stopped_for`` / ``sign_done`` / ``wait_since``.
+
+    ``full``: every NPC (stop points reset first), else only ``rows``.  Returns the NPCs heading into a
+    junction within ``horizon`` (``k``) and, per such NPC: the reservation of its next lane, whether a light
+    or a stop sign holds it, whether it is before its stop line, has a light, the distances to its stop
+    line and lane end, its front, and whether it may request its path now (``may``)."""
+    n = len(v)
+    if full:
+        stop_abs[:] = INF
+        light_hold[:] = False
+        if dead_ends:
+            for i in range(n):
+                if n1[i] < 0:
+                    stop_abs[i] = maximum(front[i] + to_end[i], front[i])
+        cand = np.arange(n)
+    else:
+        for i in rows:
+            stop_abs[i] = maximum(front[i] + to_end[i], front[i]) if n1[i] < 0 else INF
+            light_hold[i] = False
+        cand = rows
+    count = 0
+    for i in cand:
+        if jl[n1[i]] >= 0 and not on_j[i] and to_end[i] < horizon + v[i] * v[i] * brake_k:
+            count += 1
+    k = np.empty(count, np.int64)
+    q = 0
+    for i in cand:
+        if jl[n1[i]] >= 0 and not on_j[i] and to_end[i] < horizon + v[i] * v[i] * brake_k:
+            k[q] = i
+            q += 1
+    res0, must_hold, sign_hold = np.empty(count, np.bool_), np.empty(count, np.bool_), np.empty(count, np.bool_)
+    before_line, has_light, may = np.empty(count, np.bool_), np.empty(count, np.bool_), np.empty(count, np.bool_)
+    to_stop, te, fr = np.empty(count), np.empty(count), np.empty(count)
+    comfortable = np.empty(count, np.bool_)
+    any_sign = False
+    for q in range(count):
+        i = k[q]
+        ln, vi = lane[i], v[i]
+        fr[q], te[q] = front[i], to_end[i]
+        light = light_of_lane[ln]
+        has_light[q] = light >= 0
+        to_stop[q] = stop_of_lane[ln] - fr[q]
+        state = states_ext[light]                  # light -1 -> the GREEN sentinel
+        comfortable[q] = to_stop[q] > vi * vi * brake_k + 0.5
+        before_line[q] = to_stop[q] > -0.05
+        # a red light (or a yellow one it can still stop for) cancels a reservation before the line ...
+        must_hold[q] = before_line[q] and (state == RED or (state == YELLOW and comfortable[q]))
+        light_hold[i] = must_hold[q]
+        res0[q] = res[i, 0]
+        # ... and so does standing before the entrance for a while (whatever holds the NPC, others go)
+        if (must_hold[q] or still_t[i] >= stale_reservation) and res0[q]:
+            res[i, :] = False
+            res0[q] = False
+        sign_hold[q] = sign_of_lane[ln] and not sign_done[i]
+        any_sign |= sign_hold[q]
+    for q in range(count):
+        i = k[q]
+        if any_sign:
+            at_line = sign_hold[q] and to_stop[q] < 3.0 and v[i] < 0.1
+            stopped_for[i] = stopped_for[i] + dt if at_line else 0.0
+            if at_line and stopped_for[i] >= stop_sign_wait:
+                sign_done[i] = True
+                sign_hold[q] = False
+        vi = v[i]
+        wants = not res0[q] and not has_lead[i] and te[q] < vi * (vi * brake_k + 2.0 * headway) + request_margin
+        if wants and wait_since[i] < 0:
+            wait_since[i] = frame
+        may[q] = wants and not must_hold[q] and not sign_hold[q] and (states_ext[light_of_lane[lane[i]]] == GREEN
+                                                                      or not comfortable[q])
+    return k, res0, must_hold, sign_hold, before_line, has_light, to_stop, te, fr, may
+
+
+@kernel
+def junction_stops(k, res0, must_hold, sign_hold, before_line, has_light, to_stop, te, fr, stop_abs):
+    """Where each NPC of ``k`` must stop: its stop line (or lane end) unless its path is reserved and
+    nothing holds it (INF)."""
+    for q in range(len(k)):
+        if not res0[q] or must_hold[q] or sign_hold[q]:
+            line = to_stop[q] if before_line[q] and (has_light[q] or sign_hold[q]) else te[q]
+            stop_abs[k[q]] = fr[q] + maximum(line, 0.0)
+        else:
+            stop_abs[k[q]] = INF
