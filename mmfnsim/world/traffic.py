@@ -64,8 +64,10 @@ from mmfnsim.world.traffic_kernels import (
     lane_poses,
     motion_rates,
     nearest_hits,
+    plan_paths,
     probe_pairs,
     swept_hits,
+    yield_to_earlier,
 )
 
 JUNCTION_HORIZON = 40.0   # m: NPCs farther from a junction entrance skip the junction rules
@@ -155,7 +157,6 @@ class TrafficManager:
         # conflict-zone ends (plus the margin) of conflicting junction-lane pairs, -INF for no conflict
         self._zone_end = np.where(network.conflict, network.conflict_end + CONFLICT_BEHIND, -INF)
         self._dead_ends = bool((self._ok_n == 0).any())
-        self._plan_cols = np.arange(PLAN)[None, :]
         self._no_lanes = np.zeros(0, np.int64)
         self._G = np.zeros((6, 0))
         self._V = np.zeros((6, 0))
@@ -704,13 +705,8 @@ class TrafficManager:
         self._place(np.array([r]), pl[q:q + 1], ps[q:q + 1], keep_speed=False)
 
     def _path(self, rows: np.ndarray):
-        """Junction lanes ahead of ``rows``: (R, PLAN) junction-lane indices (-1 pad), mask, exit lane."""
-        jl = self._jl[self.plan[rows]]
-        inj = jl >= 0
-        run = np.where(inj.all(axis=1), PLAN, np.argmin(inj, axis=1))   # first non-junction plan entry
-        keep = self._plan_cols < run[:, None]
-        exit_lane = np.where(run < PLAN, self.plan[rows, np.minimum(run, PLAN - 1)], -1)
-        return np.where(keep, jl, 0), keep, exit_lane
+        """Junction lanes ahead of ``rows``: (R, PLAN) junction-lane indices (0 pad), mask, exit lane."""
+        return plan_paths(rows, self.plan, self._jl)
 
     def _junction_rules(self, dt, world, front, to_end, has_lead, n1, on_j, jobs, rows=None) -> None:
         """Set ``stop_abs``: the front position (lane arc length) each NPC must stop at, INF for none.
@@ -773,11 +769,7 @@ class TrafficManager:
         if cand.size > 1:
             prio = self.wait_since[req[cand]] * 100000 + np.argsort(np.argsort(self.s[req[cand]] - self._len[
                 self.lane[req[cand]]]))
-            pc, kc = path[cand], keep[cand]
-            cm = net.conflict[pc[:, :, None, None], pc[None, None, :, :]]
-            cm &= kc[:, :, None, None] & kc[None, None, :, :]
-            cmat = cm.any(axis=(1, 3))
-            ok[cand] = ~(cmat & (prio[None, :] < prio[:, None])).any(axis=1)
+            ok[cand] = yield_to_earlier(cand, path, keep, prio, net.conflict)
         return ok, exit_blocked
 
     def _path_blocked(self, req, path, keep, jobs, dt) -> np.ndarray:

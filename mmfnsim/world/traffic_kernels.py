@@ -398,3 +398,48 @@ def junction_stops(k, res0, must_hold, sign_hold, before_line, has_light, to_sto
             stop_abs[k[q]] = fr[q] + maximum(line, 0.0)
         else:
             stop_abs[k[q]] = INF
+
+
+@kernel
+def plan_paths(rows, plan, jl):
+    """The junction lanes ahead of ``rows`` along their plans: (R, PLAN) junction-lane indices (0 pad), the
+    mask of those entries (the plan up to its first non-junction lane) and that exit lane (-1 when none)."""
+    r_n, p_n = len(rows), plan.shape[1]
+    path = np.zeros((r_n, p_n), np.int64)
+    keep = np.zeros((r_n, p_n), np.bool_)
+    exit_lane = np.full(r_n, -1, np.int64)
+    for q in range(r_n):
+        r = rows[q]
+        for c in range(p_n):
+            j = jl[plan[r, c]]
+            if j < 0:
+                exit_lane[q] = plan[r, c]
+                break
+            path[q, c], keep[q, c] = j, True
+    return path, keep, exit_lane
+
+
+@kernel
+def yield_to_earlier(cand, path, keep, prio, conflict):
+    """Among candidate requests (rows ``cand`` of ``path`` / ``keep``), those whose path conflicts with no
+    candidate of lower ``prio`` (earlier, then closer)."""
+    m = len(cand)
+    out = np.ones(m, np.bool_)
+    for a in range(m):
+        for b in range(m):
+            if not prio[b] < prio[a]:
+                continue
+            hit = False
+            for i in range(path.shape[1]):
+                if not keep[cand[a], i]:
+                    continue
+                for j in range(path.shape[1]):
+                    if keep[cand[b], j] and conflict[path[cand[a], i], path[cand[b], j]]:
+                        hit = True
+                        break
+                if hit:
+                    break
+            if hit:
+                out[a] = False
+                break
+    return out
