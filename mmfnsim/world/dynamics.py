@@ -237,12 +237,22 @@ def _bicycle(yaw, v, v_lat, steer_s, throttle_s, brake_s, throttle, steer, brake
 def absorb_physics(s: BicycleState, x, y, yaw, vx, vy, dt: float) -> None:
     """Take back the post-step pose and velocity: split it into speed along / across the travel direction."""
     s.x, s.y = np.asarray(x, float), np.asarray(y, float)
-    s.yaw = np.mod(np.asarray(yaw, float) + np.pi, 2 * np.pi) - np.pi
-    heading = s.yaw - 0.5 * s.yaw_rate * dt + s.beta
-    c, sn = np.cos(heading), np.sin(heading)
-    s.v = vx * c + vy * sn
-    s.v_lat = -vx * sn + vy * c
-    s.v_lat = np.where(np.abs(s.v_lat) < 1e-9, 0.0, s.v_lat)
+    s.yaw, s.v, s.v_lat = _absorb(np.asarray(yaw, float), np.asarray(vx, float), np.asarray(vy, float), s.yaw_rate,
+                                  s.beta, dt)
+
+
+@kernel
+def _absorb(yaw, vx, vy, yaw_rate, beta, dt):
+    k = len(yaw)
+    wrapped, v, v_lat = np.empty(k), np.empty(k), np.empty(k)
+    for r in range(k):
+        wrapped[r] = np.mod(yaw[r] + np.pi, 2 * np.pi) - np.pi
+        heading = wrapped[r] - 0.5 * yaw_rate[r] * dt + beta[r]
+        c, sn = np.cos(heading), np.sin(heading)
+        v[r] = vx[r] * c + vy[r] * sn
+        lat = -vx[r] * sn + vy[r] * c
+        v_lat[r] = 0.0 if abs(lat) < 1e-9 else lat
+    return wrapped, v, v_lat
 
 
 def integrate_free(s: BicycleState, vx, vy, yaw_rate, dt: float) -> None:

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mmfnsim.jit import kernel
 from mmfnsim.world import blueprints as bps
 from mmfnsim.world.control import VehicleControl
 from mmfnsim.world.dynamics import VehicleParams, absorb_physics, integrate_free, step_bicycle
@@ -480,17 +481,14 @@ class World:
             groups.append((w, w.ids, w.x - w.vx * dt, w.y - w.vy * dt, w.yaw, w.x, w.y, w.yaw))
         top = 0.0
         for mgr, ids, x0, y0, yaw0, x1, y1, yaw1 in groups:
-            d2 = (x0[None, :] - fl.s.x[:, None]) ** 2 + (y0[None, :] - fl.s.y[:, None]) ** 2
-            level = np.abs(mgr.z[None, :] - fl.z[:, None]) < LEVEL_GAP
-            near = ((d2 <= self.ACTIVE_RADIUS ** 2) & level).any(axis=0)
-            for k in np.flatnonzero(near != mgr.in_physics):     # only actors that cross the radius
+            near, vx, vy, wz, fastest = _near_motion(x0, y0, yaw0, x1, y1, yaw1, mgr.z, fl.s.x, fl.s.y, fl.z,
+                                                     self.ACTIVE_RADIUS ** 2, LEVEL_GAP, dt)
+            for k in (near != mgr.in_physics).nonzero()[0]:     # only actors that cross the radius
                 ph.set_active(int(ids[k]), bool(near[k]))
             mgr.in_physics = near
-            for k in np.flatnonzero(near):
-                dyaw = (yaw1[k] - yaw0[k] + np.pi) % (2 * np.pi) - np.pi
-                vx, vy = (x1[k] - x0[k]) / dt, (y1[k] - y0[k]) / dt
-                ph.set_pose(int(ids[k]), x0[k], y0[k], yaw0[k], vx, vy, dyaw / dt)
-                top = max(top, float(np.hypot(vx, vy)))
+            for k in near.nonzero()[0]:
+                ph.set_pose(int(ids[k]), x0[k], y0[k], yaw0[k], vx[k], vy[k], wz[k])
+            top = max(top, fastest)
         return top
 
     def _npc_overlaps(self) -> None:
@@ -630,3 +628,23 @@ class World:
 
     def actor_ids(self, role: str | None = None) -> list[int]:
         return [a for a, info in self.actors.items() if role is None or info.role == role]
+
+
+@kernel
+def _near_motion(x0, y0, yaw0, x1, y1, yaw1, z, fx, fy, fz, r2, level_gap, dt):
+    """Which actors start the tick within ``sqrt(r2)`` of a controlled vehicle on its level, their velocity
+    and yaw rate over the tick (where near) and the highest of those speeds (0 when none)."""
+    n = len(x0)
+    near = np.zeros(n, np.bool_)
+    vx, vy, wz = np.zeros(n), np.zeros(n), np.zeros(n)
+    top = 0.0
+    for k in range(n):
+        for r in range(len(fx)):
+            if (x0[k] - fx[r]) ** 2 + (y0[k] - fy[r]) ** 2 <= r2 and abs(z[k] - fz[r]) < level_gap:
+                near[k] = True
+                break
+        if near[k]:
+            vx[k], vy[k] = (x1[k] - x0[k]) / dt, (y1[k] - y0[k]) / dt
+            wz[k] = (np.mod(yaw1[k] - yaw0[k] + np.pi, 2 * np.pi) - np.pi) / dt
+            top = max(top, np.hypot(vx[k], vy[k]))
+    return near, vx, vy, wz, top

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from mmfnsim.geometry.frames import carla_to_internal, carla_yaw_to_internal
+from mmfnsim.jit import kernel
 from mmfnsim.leaderboard.scenario_matching import MatchedScenario
 
 if TYPE_CHECKING:
@@ -135,20 +136,42 @@ class ScenarioTriggerer:
         self.scenarios = [sc for sc in scenarios if sc.skipped is None]
         self._triggers = np.array([sc.trigger_xyz for sc in self.scenarios], float).reshape(-1, 3)
         self._waiting = np.ones(len(self.scenarios), bool)
+        self._any_waiting = bool(len(self.scenarios))
         self.cur = 0
 
     def update(self, ego_xyz: np.ndarray) -> list[ActiveScenario]:
         """Advance the window; the scenarios that fire at this tick."""
         pos = self.route.positions
-        hi = min(self.cur + 6, len(pos))
-        d = np.linalg.norm(pos[self.cur:hi] - ego_xyz, axis=1)
-        self.cur += int(np.argmin(d))
-        if not self._waiting.any():
+        self.cur = _nearest_ahead(pos, self.cur, min(self.cur + 6, len(pos)), np.asarray(ego_xyz, float))
+        if not self._any_waiting:
             return []
-        near = self._waiting & (np.linalg.norm(self._triggers - pos[self.cur], axis=1) < TRIGGER_DISTANCE)
         fired = []
-        for k in np.flatnonzero(near):
+        for k in _near_triggers(self._triggers, self._waiting, pos[self.cur], TRIGGER_DISTANCE):
             self._waiting[k] = False
             self.scenarios[k].triggered = True
             fired.append(self.scenarios[k])
+        self._any_waiting = bool(self._waiting.any())
         return fired
+
+
+@kernel
+def _nearest_ahead(pos, lo, hi, xyz):
+    """The index of [lo, hi) whose point is nearest ``xyz`` (3D; the first on ties)."""
+    best, best_d = lo, np.inf
+    for i in range(lo, hi):
+        dx, dy, dz = pos[i, 0] - xyz[0], pos[i, 1] - xyz[1], pos[i, 2] - xyz[2]
+        d = np.sqrt(dx * dx + dy * dy + dz * dz)
+        if d < best_d:
+            best, best_d = i, d
+    return best
+
+
+@kernel
+def _near_triggers(triggers, waiting, xyz, radius):
+    """Indices of the waiting triggers closer than ``radius`` to ``xyz`` (3D)."""
+    out = []
+    for k in range(len(triggers)):
+        dx, dy, dz = triggers[k, 0] - xyz[0], triggers[k, 1] - xyz[1], triggers[k, 2] - xyz[2]
+        if waiting[k] and np.sqrt(dx * dx + dy * dy + dz * dz) < radius:
+            out.append(k)
+    return np.array(out, np.int64)
