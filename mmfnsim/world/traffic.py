@@ -64,6 +64,7 @@ from mmfnsim.world.traffic_kernels import (
     lane_poses,
     motion_rates,
     nearest_hits,
+    path_conflicts,
     plan_paths,
     probe_pairs,
     swept_hits,
@@ -778,27 +779,16 @@ class TrafficManager:
         one: by lane for the first ``deadlock_wait`` seconds of a request, then only by its box on the
         swept path."""
         net, cfg = self.net, self.cfg
-        nj = len(net.jlanes)
-        occupied = np.zeros(nj + 1, bool)
-        occupied[self._jl[self.plan[self.res]]] = True
-        st = self._no_lanes
+        st = moving_jl = self._no_lanes
         if jobs is not None:
             obs, o_lane, o_idx = jobs
             ojl = self._jl[o_lane]
             spd = np.abs(obs[6][o_idx]) + np.abs(obs[7][o_idx])
             moving = (ojl >= 0) & (spd >= cfg.still_speed)
-            occupied[ojl[moving]] = True
+            moving_jl = ojl[moving]
             st = ((ojl >= 0) & ~moving).nonzero()[0]
-        occupied = occupied[:-1]                       # drop the sentinel (-1) slot
-        blocked = np.zeros(len(req), bool)
-        if np.count_nonzero(occupied):
-            blocked |= ((net.conflict[path] & occupied[None, None, :]).any(axis=2) & keep).any(axis=1)
-        on_rows = (self._jl[self.lane] >= 0).nonzero()[0]
-        if on_rows.size:
-            b = self._jl[self.lane[on_rows]]
-            rear = self.s[on_rows] - self.half_len[on_rows]
-            cz = self._zone_end[b[None, None, :], path[:, :, None]] > rear[None, None, :]
-            blocked |= (cz.any(axis=2) & keep).any(axis=1)
+        blocked = path_conflicts(path, keep, self.res, self.plan, self.lane, self.s, self.half_len, self._jl, moving_jl,
+                                 net.conflict, self._zone_end)
         if st.size:
             # stationary ones on a lane of the path are judged by their box at once, those on a
             # conflicting lane once the request has waited

@@ -443,3 +443,38 @@ def yield_to_earlier(cand, path, keep, prio, conflict):
                 out[a] = False
                 break
     return out
+
+
+@kernel
+def path_conflicts(path, keep, res, plan, lane, s, half_len, jl, moving_jl, conflict, zone_end):
+    """Requests (rows of ``path`` / ``keep``) whose junction path conflicts with a reserved junction lane, with
+    the junction lane of a moving non-NPC road user (``moving_jl``), or with an NPC on a junction lane whose
+    conflict zone is not yet behind its rear."""
+    nj = conflict.shape[0]
+    occupied = np.zeros(nj + 1, np.bool_)             # the last slot takes non-junction lanes (jl -1)
+    for r in range(res.shape[0]):
+        for c in range(res.shape[1]):
+            if res[r, c]:
+                occupied[jl[plan[r, c]]] = True
+    for j in moving_jl:
+        occupied[j] = True
+    occ = np.flatnonzero(occupied[:nj])
+    on_rows = np.flatnonzero(jl[lane] >= 0)
+    blocked = np.zeros(path.shape[0], np.bool_)
+    for q in range(path.shape[0]):
+        for i in range(path.shape[1]):
+            if not keep[q, i]:
+                continue
+            p = path[q, i]
+            for j in occ:
+                if conflict[p, j]:
+                    blocked[q] = True
+                    break
+            if not blocked[q]:
+                for r in on_rows:
+                    if zone_end[jl[lane[r]], p] > s[r] - half_len[r]:
+                        blocked[q] = True
+                        break
+            if blocked[q]:
+                break
+    return blocked
