@@ -18,6 +18,7 @@ from scipy.spatial import cKDTree
 
 from mmfnsim.errors import MapError
 from mmfnsim.geometry.frames import GeoReference
+from mmfnsim.jit import kernel
 from mmfnsim.map import cache
 from mmfnsim.map.build import build_lanes
 from mmfnsim.map.features import FeatureBuilder, Signal, StaticObject
@@ -185,8 +186,15 @@ class Town:
     # -- waypoints --------------------------------------------------------------------------
     def waypoint_at(self, lane: int, along: float) -> Waypoint:
         """The waypoint of lane ``lane`` at ``along`` metres (road s) from its start."""
+        pose = self._pose_at(lane, along)
+        _, _, _, _, _, lane_change, lmark, rmark = self._py_lanes
+        jj = pose[-1]
+        return Waypoint(self, lane, *pose[:-1], lane_change[jj], lmark[jj], rmark[jj])
+
+    def _pose_at(self, lane: int, along: float) -> tuple[float, float, float, float, float, float, float, int]:
+        """(along clipped to the lane, x, y, z, yaw, road s, width, nearer sample) of lane ``lane`` at ``along``."""
         px, py, pz, width, al, _, _ = self._py
-        heading, road_s, start, count, length, lane_change, lmark, rmark = self._py_lanes
+        heading, road_s, start, count, length, _, _, _ = self._py_lanes
         st, n = start[lane], count[lane]
         along = min(max(along, 0.0), length[lane])
         if n == 1:
@@ -200,10 +208,9 @@ class Town:
         jj = j if f < 0.5 or n == 1 else j + 1
         h0 = heading[j]
         yaw = h0 + math.remainder(heading[j1] - h0, 2 * math.pi) * f
-        return Waypoint(self, lane, along, px[j] + (px[j1] - px[j]) * f, py[j] + (py[j1] - py[j]) * f,
-                        pz[j] + (pz[j1] - pz[j]) * f, math.remainder(yaw, 2 * math.pi),
-                        road_s[j] + (road_s[j1] - road_s[j]) * f, width[j] + (width[j1] - width[j]) * f,
-                        lane_change[jj], lmark[jj], rmark[jj])
+        return (along, px[j] + (px[j1] - px[j]) * f, py[j] + (py[j1] - py[j]) * f, pz[j] + (pz[j1] - pz[j]) * f,
+                math.remainder(yaw, 2 * math.pi), road_s[j] + (road_s[j1] - road_s[j]) * f,
+                width[j] + (width[j1] - width[j]) * f, jj)
 
     @cached_property
     def _global_key(self) -> np.ndarray:
@@ -275,11 +282,11 @@ class Town:
             tree, ids = self._index(lane_type)
             _, nn = tree.query([[x, y]], min(8, len(ids)))
             return self._project(np.array([[x, y]]), ids[np.reshape(nn, (1, -1))], z)
-        wp = self.waypoint_at(lane, along)
-        dx, dy = x - wp.x, y - wp.y
-        lateral = math.cos(wp.yaw) * dy - math.sin(wp.yaw) * dx
+        _, wx, wy, wz, wyaw, _, width, _ = self._pose_at(lane, along)
+        dx, dy = x - wx, y - wy
+        lateral = math.cos(wyaw) * dy - math.sin(wyaw) * dx
         junction = int(self.lanes.junction[lane])
-        f = np.array([along, wp.x, wp.y, wp.z, wp.yaw, wp.lane_width, math.hypot(dx, dy), lateral], float)
+        f = np.array([along, wx, wy, wz, wyaw, width, math.hypot(dx, dy), lateral], float)
         i = np.array([lane, self.lanes.road[lane], self.lanes.lane_id[lane], junction], np.int64)
         b = np.array([junction >= 0, inside], bool)
         return WaypointBatch(
@@ -368,41 +375,27 @@ class Town:
     def _project_one(self, x: float, y: float, lane_type: int, z: float | None, k: int = 8,
                      fallback: bool = True) -> tuple[int, float, bool]:
         """:meth:`get_waypoints` for one point: the k nearest samples of the grid cells around it
-        (the k-d tree when there are none), projected in plain Python."""
+        (the k-d tree when there are none), projected onto their segments by a kernel."""
         grid, ids = self._grid(lane_type)
         near = grid.around(x, y)
         if near is None:
             return self._tree_one(x, y, lane_type, z) if fallback else (-1, 0.0, False)
         cand = ids[near]
+        px, py, pz, width, along, lop, last = self._columns
         if len(cand) > k:
-            d2 = (self.points[cand, 0] - x) ** 2 + (self.points[cand, 1] - y) ** 2
-            cand = cand[np.argpartition(d2, k)[:k]]
-        px, py, pz, width, along, lop, last = self._py
-        count = self.lanes.count
-        best = (math.inf, -1, 0.0, False)
-        for p in cand.tolist():
-            lane = lop[p]
-            if count[lane] == 1:
-                a = b = p
-            else:
-                a = p - 1 if p == last[lane] else p
-                b = a + 1
-            ax, ay = px[a], py[a]
-            sx, sy = px[b] - ax, py[b] - ay
-            l2 = sx * sx + sy * sy
-            u = 0.0 if l2 <= 0 else min(max(((x - ax) * sx + (y - ay) * sy) / l2, 0.0), 1.0)
-            d = math.hypot(x - ax - sx * u, y - ay - sy * u)
-            inside = d <= 0.5 * (width[a] + (width[b] - width[a]) * u) + 1e-9
-            if z is None:
-                score = d + (0.0 if inside else 1e6)
-            else:
-                dz = abs(z - (pz[a] + (pz[b] - pz[a]) * u))
-                score = math.hypot(d, dz) + (0.0 if inside and dz < _SAME_LEVEL_DZ else 1e6)
-            if score < best[0]:
-                best = (score, lane, along[a] + (along[b] - along[a]) * u, inside)
+            cand = cand[np.argpartition(_squared_distances(cand, px, py, x, y), k)[:k]]
+        best = _best_segment(cand, x, y, 0.0 if z is None else z, z is not None, px, py, pz, width, along, lop, last,
+                             self.lanes.count, _SAME_LEVEL_DZ)
         if not best[3] and best[0] - 1e6 > GRID_CELL:   # nothing close in the cells: ask the tree
             return self._tree_one(x, y, lane_type, z) if fallback else (-1, 0.0, False)
         return best[1], best[2], best[3]
+
+    @cached_property
+    def _columns(self) -> tuple[np.ndarray, ...]:
+        """Contiguous per-point x, y, z, width, along, lane and per-lane last point for the kernels."""
+        return tuple(np.ascontiguousarray(a) for a in (
+            self.points[:, 0], self.points[:, 1], self.points[:, 2], self.width.astype(float), self.along.astype(float),
+            self._lane_of_point.astype(np.int64), (self.lanes.start + self.lanes.count - 1).astype(np.int64)))
 
     def _tree_one(self, x: float, y: float, lane_type: int, z: float | None) -> tuple[int, float, bool]:
         tree, ids = self._index(lane_type)
@@ -631,3 +624,41 @@ def resolve_town_path(town: str | Path, maps_dir: str | Path | None = None) -> P
         return Path(resolve_town(str(town), maps_dir))
     where = f" in {maps_dir}" if maps_dir else ""
     raise MapError(f"unknown town {town!r}{where}", hint="give a path to an .xodr file or --maps DIR")
+
+
+@kernel
+def _squared_distances(cand, px, py, x, y):
+    out = np.empty(len(cand))
+    for q in range(len(cand)):
+        out[q] = (px[cand[q]] - x) ** 2 + (py[cand[q]] - y) ** 2
+    return out
+
+
+@kernel
+def _best_segment(cand, x, y, z, has_z, px, py, pz, width, along, lop, last, count, same_level_dz):
+    """(score, lane, along, inside) of the lane segment nearest (x, y) among those at the candidate points
+    (each point's segment to the next, the last point's from the one before): planar distance, or with
+    ``has_z`` the 3D distance to ``z``, plus 1e6 outside the lane (or on another level); the first of equal
+    scores wins."""
+    best = (np.inf, -1, 0.0, False)
+    for p in cand:
+        lane = lop[p]
+        if count[lane] == 1:
+            a = b = p
+        else:
+            a = p - 1 if p == last[lane] else p
+            b = a + 1
+        ax, ay = px[a], py[a]
+        sx, sy = px[b] - ax, py[b] - ay
+        l2 = sx * sx + sy * sy
+        u = 0.0 if l2 <= 0 else min(max(((x - ax) * sx + (y - ay) * sy) / l2, 0.0), 1.0)
+        d = np.hypot(x - ax - sx * u, y - ay - sy * u)
+        inside = d <= 0.5 * (width[a] + (width[b] - width[a]) * u) + 1e-9
+        if has_z:
+            dz = abs(z - (pz[a] + (pz[b] - pz[a]) * u))
+            score = np.hypot(d, dz) + (0.0 if inside and dz < same_level_dz else 1e6)
+        else:
+            score = d + (0.0 if inside else 1e6)
+        if score < best[0]:
+            best = (score, lane, along[a] + (along[b] - along[a]) * u, inside)
+    return best
