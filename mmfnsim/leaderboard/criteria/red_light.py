@@ -13,28 +13,40 @@ from mmfnsim.map import LaneType, Signal, Town
 from mmfnsim.world.snapshot import LightState
 
 
-def _cross(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return (a[..., 0] - o[..., 0]) * (b[..., 1] - o[..., 1]) - (a[..., 1] - o[..., 1]) * (b[..., 0] - o[..., 0])
-
-
-def _on_box(a: np.ndarray, b: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """``p`` lies in the bounding box of segment a-b (used for collinear points)."""
-    return ((np.minimum(a[..., 0], b[..., 0]) <= p[..., 0]) & (p[..., 0] <= np.maximum(a[..., 0], b[..., 0]))
-            & (np.minimum(a[..., 1], b[..., 1]) <= p[..., 1]) & (p[..., 1] <= np.maximum(a[..., 1], b[..., 1])))
-
-
 def segments_intersect(p1, p2, q1, q2) -> np.ndarray:
     """Closed 2D segments p1-p2 and q1-q2 share a point (touching counts, as shapely's intersection).
 
     Broadcasts over leading dimensions; returns a bool array.
     """
-    p1, p2, q1, q2 = (np.asarray(v, dtype=float)[..., :2] for v in (p1, p2, q1, q2))
-    d1, d2 = np.sign(_cross(q1, q2, p1)), np.sign(_cross(q1, q2, p2))
-    d3, d4 = np.sign(_cross(p1, p2, q1)), np.sign(_cross(p1, p2, q2))
-    proper = (d1 * d2 < 0) & (d3 * d4 < 0)
-    touch = (((d1 == 0) & _on_box(q1, q2, p1)) | ((d2 == 0) & _on_box(q1, q2, p2))
-             | ((d3 == 0) & _on_box(p1, p2, q1)) | ((d4 == 0) & _on_box(p1, p2, q2)))
-    return proper | touch
+    p1, p2, q1, q2 = np.broadcast_arrays(*(np.asarray(v, dtype=float)[..., :2] for v in (p1, p2, q1, q2)))
+    shape = p1.shape[:-1]
+    flat = (np.array(v, order="C").reshape(-1, 2) for v in (p1, p2, q1, q2))
+    return _segments_intersect(*flat).reshape(shape)
+
+
+@kernel
+def _cross(ox, oy, ax, ay, bx, by):
+    return np.sign((ax - ox) * (by - oy) - (ay - oy) * (bx - ox))
+
+
+@kernel
+def _on_box(ax, ay, bx, by, px, py):
+    """(px, py) lies in the bounding box of segment a-b (used for collinear points)."""
+    return min(ax, bx) <= px <= max(ax, bx) and min(ay, by) <= py <= max(ay, by)
+
+
+@kernel
+def _segments_intersect(p1, p2, q1, q2):
+    out = np.zeros(len(p1), np.bool_)
+    for i in range(len(p1)):
+        a, b, c, d = p1[i], p2[i], q1[i], q2[i]
+        d1, d2 = _cross(c[0], c[1], d[0], d[1], a[0], a[1]), _cross(c[0], c[1], d[0], d[1], b[0], b[1])
+        d3, d4 = _cross(a[0], a[1], b[0], b[1], c[0], c[1]), _cross(a[0], a[1], b[0], b[1], d[0], d[1])
+        out[i] = (d1 * d2 < 0 and d3 * d4 < 0) or (d1 == 0 and _on_box(c[0], c[1], d[0], d[1], a[0], a[1])) \
+            or (d2 == 0 and _on_box(c[0], c[1], d[0], d[1], b[0], b[1])) \
+            or (d3 == 0 and _on_box(a[0], a[1], b[0], b[1], c[0], c[1])) \
+            or (d4 == 0 and _on_box(a[0], a[1], b[0], b[1], d[0], d[1]))
+    return out
 
 
 @dataclass(frozen=True, eq=False)
