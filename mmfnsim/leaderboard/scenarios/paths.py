@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from mmfnsim.geometry.frames import internal_yaw_to_carla
+from mmfnsim.jit import kernel
 from mmfnsim.map import LaneType, RoadOption
 
 if TYPE_CHECKING:
@@ -109,10 +110,7 @@ class RouteDistance:
     def __call__(self, xy) -> tuple[float, bool]:
         start = self.town.get_waypoint(float(xy[0]), float(xy[1]))
         loc = np.array([start.x, start.y])
-        d2 = ((self.prev - loc) ** 2).sum(axis=1)
-        stop = np.flatnonzero(d2 < 0.01)
-        end = int(stop[0]) if stop.size else len(d2)
-        candidates = np.flatnonzero(d2[:end] < np.maximum(400.0, self.interval2[:end]))
+        d2, end, stopped, candidates = _route_candidates(self.prev, self.interval2, start.x, start.y)
         lefts = rights = None
         for i in candidates.tolist():
             best, where = float(d2[i]), loc
@@ -132,9 +130,26 @@ class RouteDistance:
                 sides = (self.side[i], self.side[i + 1])
                 if wp.road_id in roads and np.sign(wp.lane_id) in sides:
                     return float(self.before[i] + math.sqrt(best)), True
-        if stop.size:
+        if stopped:
             return float(self.before[end]), False
         return self.total, False
+
+
+@kernel
+def _route_candidates(prev, interval2, x, y):
+    """Squared distances from (x, y) to the route interval starts, the first interval starting on the point
+    (< 0.1 m; the count when none), whether there is one, and the intervals before it within 20 m or within
+    their own length."""
+    n = len(prev)
+    d2 = np.empty(n)
+    end, stopped = n, False
+    for i in range(n):
+        d2[i] = (prev[i, 0] - x) ** 2 + (prev[i, 1] - y) ** 2
+        if d2[i] < 0.01:
+            end, stopped = i, True
+            break
+    out = [i for i in range(end) if d2[i] < max(400.0, interval2[i])]
+    return d2, end, stopped, np.array(out, np.int64)
 
 
 class AlongRouteTrigger:
