@@ -61,6 +61,7 @@ from mmfnsim.world.traffic_kernels import (
     junction_holds,
     junction_stops,
     lane_leaders,
+    lane_occupants,
     lane_poses,
     motion_rates,
     nearest_hits,
@@ -159,6 +160,7 @@ class TrafficManager:
         self._zone_end = np.where(network.conflict, network.conflict_end + CONFLICT_BEHIND, -INF)
         self._dead_ends = bool((self._ok_n == 0).any())
         self._no_lanes = np.zeros(0, np.int64)
+        self._no_floats = np.zeros(0)
         self._G = np.zeros((6, 0))
         self._V = np.zeros((6, 0))
         self._f_rear = self._f_rear_buf
@@ -343,41 +345,22 @@ class TrafficManager:
         # -- occupants of lanes: NPCs, other road users projected onto lanes, and the old lane of
         # NPCs half-way through a lane change
         shadow = (self.lc_from >= 0).nonzero()[0] if self._lat_active else self._no_lanes
-        if m or shadow.size:
-            occ_lane, occ_s, occ_rear, occ_v, occ_kind = [lane], [s], [s - self.half_len], [v], [np.full(n, NPC)]
-            if m:
-                ox, oy, oz, oyaw, oex, oey, ovx, ovy = obs
-                okind = self._obstacle_kinds(world, m)
-                o_lane, o_s, o_d = net.project(ox, oy)
-                _, _, lz, lyaw, _ = net.sample(o_lane, o_s)
-                on_lane = (o_d < 0.5 * net.width[o_lane] + oey) & (np.abs(lz - oz) < LEVEL_GAP)
-                o_idx = on_lane.nonzero()[0]
-                o_lane, o_s = o_lane[o_idx], o_s[o_idx]
-                o_v = ovx[o_idx] * np.cos(lyaw[o_idx]) + ovy[o_idx] * np.sin(lyaw[o_idx])
-                occ_lane.append(o_lane)
-                occ_s.append(o_s)
-                occ_rear.append(o_s - oex[o_idx])
-                occ_v.append(o_v)
-                occ_kind.append(okind[o_idx])
-            else:
-                o_lane, o_idx = self._no_lanes, self._no_lanes
-            if shadow.size:
-                sh_s = s[shadow] + self.lc_ds[shadow]
-                occ_lane.append(self.lc_from[shadow])
-                occ_s.append(sh_s)
-                occ_rear.append(sh_s - self.half_len[shadow])
-                occ_v.append(v[shadow])
-                occ_kind.append(np.full(shadow.size, NPC))
-            occ_lane, occ_s, occ_rear = np.concatenate(occ_lane), np.concatenate(occ_s), np.concatenate(occ_rear)
-            occ_v, occ_kind = np.concatenate(occ_v), np.concatenate(occ_kind)
+        if m:
+            ox, oy, oz, oyaw, oex, oey, ovx, ovy = obs
+            okind = self._obstacle_kinds(world, m)
+            o_lane, o_s, o_d = net.project(ox, oy)
+            _, _, lz, lyaw, _ = net.sample(o_lane, o_s)
         else:
-            o_lane, o_idx = self._no_lanes, self._no_lanes
-            occ_lane, occ_s, occ_rear, occ_v, occ_kind = lane, s, s - self.half_len, v, None
+            okind = o_lane = self._no_lanes
+            o_s = o_d = lz = lyaw = oz = oex = oey = ovx = ovy = self._no_floats
+        occ_lane, occ_s, occ_rear, occ_v, occ_kind, o_idx, o_lane = lane_occupants(
+            lane, s, self.half_len, v, shadow, self.lc_from, self.lc_ds, o_lane, o_s, o_d, net.width, lz, lyaw, oz,
+            oex, oey, ovx, ovy, okind, LEVEL_GAP)
         # leaders on the same lane, the next two plan lanes and sibling junction lanes (rows 0-3); with
         # other road users, stationary vehicles and props close ahead count by their box (row 4 below),
         # not by the lane they project onto
         has_lead, bound_kind = lane_leaders(
-            occ_lane, occ_s, occ_rear, occ_v, self._no_lanes if occ_kind is None else occ_kind, lane, front,
+            occ_lane, occ_s, occ_rear, occ_v, occ_kind, lane, front,
             to_end, n1, n2, self._len, self._off, self._jl, self._f_rear_buf, self._f_v_buf, self._f_idx_buf,
             self._f_sib_buf, net.sib_idx, net.sib_overlap, self._sib_lanes, self._sib_starts, G, V, bool(m),
             cfg.still_speed, cfg.probe_range - 8.0)

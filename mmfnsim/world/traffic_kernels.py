@@ -478,3 +478,31 @@ def path_conflicts(path, keep, res, plan, lane, s, half_len, jl, moving_jl, conf
             if blocked[q]:
                 break
     return blocked
+
+
+@kernel
+def lane_occupants(lane, s, half_len, v, shadow, lc_from, lc_ds, o_lane, o_s, o_d, width, lz, lyaw, oz, oex, oey,
+                   ovx, ovy, okind, level_gap):
+    """Everything that occupies a lane, as (lane, s, rear s, speed along the lane, kind): the NPCs, the other
+    road users projected onto a lane they stand on (within half its width plus their own, on its level),
+    then the old lane of NPCs half-way through a lane change (``shadow``).  Also returns which road users
+    are on a lane and their lanes."""
+    n = len(lane)
+    on = [j for j in range(len(o_lane))
+          if o_d[j] < 0.5 * width[o_lane[j]] + oey[j] and abs(lz[j] - oz[j]) < level_gap]
+    total = n + len(on) + len(shadow)
+    occ_lane, occ_kind = np.empty(total, np.int64), np.full(total, NPC, np.int64)
+    occ_s, occ_rear, occ_v = np.empty(total), np.empty(total), np.empty(total)
+    for i in range(n):
+        occ_lane[i], occ_s[i], occ_rear[i], occ_v[i] = lane[i], s[i], s[i] - half_len[i], v[i]
+    o_idx = np.array(on, np.int64)
+    for q in range(len(on)):
+        j, t = on[q], n + q
+        occ_lane[t], occ_s[t], occ_rear[t] = o_lane[j], o_s[j], o_s[j] - oex[j]
+        occ_v[t] = ovx[j] * np.cos(lyaw[j]) + ovy[j] * np.sin(lyaw[j])
+        occ_kind[t] = okind[j]
+    for q in range(len(shadow)):
+        r, t = shadow[q], n + len(on) + q
+        sh = s[r] + lc_ds[r]
+        occ_lane[t], occ_s[t], occ_rear[t], occ_v[t] = lc_from[r], sh, sh - half_len[r], v[r]
+    return occ_lane, occ_s, occ_rear, occ_v, occ_kind, o_idx, o_lane[o_idx]
