@@ -330,16 +330,21 @@ def lane_path(wp: Waypoint, distance: float) -> np.ndarray:
 def vehicles_on_path(snap: Snapshot, path_xy: np.ndarray, half_width: float, exclude: tuple[int, ...] = ()
                      ) -> list[int]:
     """Vehicles whose centre lies within ``half_width`` of a point of ``path_xy`` (1 m samples of a lane)."""
-    veh = np.flatnonzero(snap.kinds == int(ActorKind.VEHICLE))
+    rows = _rows_near_path(snap.position, snap.kinds, int(ActorKind.VEHICLE), np.asarray(path_xy, float), half_width)
+    return [aid for aid in snap.ids[rows].tolist() if aid not in exclude]
+
+
+@kernel
+def _rows_near_path(position, kinds, vehicle, path_xy, half_width):
     out = []
-    for k in veh.tolist():
-        aid = int(snap.ids[k])
-        if aid in exclude:
+    for k in range(len(kinds)):
+        if kinds[k] != vehicle:
             continue
-        d = np.hypot(path_xy[:, 0] - snap.position[k, 0], path_xy[:, 1] - snap.position[k, 1])
-        if float(d.min()) < half_width:
-            out.append(aid)
-    return out
+        for i in range(len(path_xy)):
+            if np.hypot(path_xy[i, 0] - position[k, 0], path_xy[i, 1] - position[k, 1]) < half_width:
+                out.append(k)
+                break
+    return np.array(out, np.int64)
 
 
 def behind(snap: Snapshot, row: int, xy, margin: float) -> bool:
