@@ -13,6 +13,10 @@ if TYPE_CHECKING:
     from mmfnsim.map.town import Town
 
 
+_LANE_CHANGE = {int(v): v for v in LaneChange.__members__.values()}    # a dict lookup costs less than an enum call
+_MARKING = {int(v): v for v in MarkingType.__members__.values()}
+
+
 class Waypoint:
     """Lane ``lane`` of a Town at distance ``along`` (road-s metres) from the lane's start.
 
@@ -28,9 +32,9 @@ class Waypoint:
         self.town, self.lane, self.along = town, lane, along
         self.x, self.y, self.z, self.yaw, self.s = x, y, z, yaw, s
         self.lane_width = width
-        self.lane_change = LaneChange(lane_change)
-        self.left_marking = MarkingType(left_marking)
-        self.right_marking = MarkingType(right_marking)
+        self.lane_change = _LANE_CHANGE[lane_change] if lane_change in _LANE_CHANGE else LaneChange(lane_change)
+        self.left_marking = _MARKING[left_marking] if left_marking in _MARKING else MarkingType(left_marking)
+        self.right_marking = _MARKING[right_marking] if right_marking in _MARKING else MarkingType(right_marking)
 
     # -- identity ---------------------------------------------------------------------------
     @property

@@ -328,8 +328,7 @@ class LaneNetwork:
         z = self._zpts[i.reshape(len(x), k), 2]
         if prev_z is None:
             return z[:, 0].copy()
-        pick = np.argmin(np.abs(z - np.asarray(prev_z, float)[:, None]) + np.arange(k) * 1e-3, axis=1)
-        return z[np.arange(len(x)), pick]
+        return _nearest_level(z, np.asarray(prev_z, float))
 
 
 @kernel
@@ -350,3 +349,18 @@ def sample_lanes(lane, s, key, seg, length, offset, start, last):
         yaw[j] = seg[6, i] + dh * f
         curv[j] = dh * inv
     return x, y, z, yaw, curv
+
+
+@kernel
+def _nearest_level(z, prev_z):
+    """Per row of candidate heights ``z`` (nearest first), the one closest to ``prev_z`` (1 mm per rank of
+    distance breaks ties toward the nearer sample)."""
+    out = np.empty(len(z))
+    for r in range(len(z)):
+        best, pick = np.inf, 0
+        for j in range(z.shape[1]):
+            score = abs(z[r, j] - prev_z[r]) + j * 1e-3
+            if score < best:
+                best, pick = score, j
+        out[r] = z[r, pick]
+    return out
