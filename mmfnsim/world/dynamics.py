@@ -231,7 +231,7 @@ def _bicycle(yaw, v, v_lat, steer_s, throttle_s, brake_s, throttle, steer, brake
         heading = yaw[r] + 0.5 * yaw_rate * dt + beta      # direction of travel over this tick
         c, sn = np.cos(heading), np.sin(heading)
         out[:, r] = (v_new, lat, st, th, br, yaw_rate, beta, v_new * c - lat * sn, v_new * sn + lat * c)
-    return out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8]
+    return out
 
 
 def absorb_physics(s: BicycleState, x, y, yaw, vx, vy, dt: float) -> None:
@@ -243,16 +243,15 @@ def absorb_physics(s: BicycleState, x, y, yaw, vx, vy, dt: float) -> None:
 
 @kernel
 def _absorb(yaw, vx, vy, yaw_rate, beta, dt):
-    k = len(yaw)
-    wrapped, v, v_lat = np.empty(k), np.empty(k), np.empty(k)
-    for r in range(k):
-        wrapped[r] = np.mod(yaw[r] + np.pi, 2 * np.pi) - np.pi
-        heading = wrapped[r] - 0.5 * yaw_rate[r] * dt + beta[r]
+    out = np.empty((3, len(yaw)))          # rows: wrapped yaw, v, v_lat
+    for r in range(len(yaw)):
+        out[0, r] = np.mod(yaw[r] + np.pi, 2 * np.pi) - np.pi
+        heading = out[0, r] - 0.5 * yaw_rate[r] * dt + beta[r]
         c, sn = np.cos(heading), np.sin(heading)
-        v[r] = vx[r] * c + vy[r] * sn
+        out[1, r] = vx[r] * c + vy[r] * sn
         lat = -vx[r] * sn + vy[r] * c
-        v_lat[r] = 0.0 if abs(lat) < 1e-9 else lat
-    return wrapped, v, v_lat
+        out[2, r] = 0.0 if abs(lat) < 1e-9 else lat
+    return out
 
 
 def integrate_free(s: BicycleState, vx, vy, yaw_rate, dt: float) -> None:

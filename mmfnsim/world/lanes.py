@@ -246,8 +246,8 @@ class LaneNetwork:
         """
         lane, s = np.asarray(lane, np.int64), np.asarray(s, float)
         out = sample_lanes(lane.ravel(), s.ravel(), self.key, self._seg, self.length, self.offset, self.start,
-                      self._last_seg)
-        return out if lane.ndim == 1 else tuple(a.reshape(lane.shape) for a in out)
+                           self._last_seg)
+        return tuple(out) if lane.ndim == 1 else tuple(a.reshape(lane.shape) for a in out)
 
     def _samples(self) -> PointGrid:
         """The lane samples' nearest-point index (``_owner``: the lane of each sample)."""
@@ -335,7 +335,8 @@ class LaneNetwork:
 def sample_lanes(lane, s, key, seg, length, offset, start, last):
     """:meth:`LaneNetwork.sample` per point: the lane's segment under ``s``, linearly interpolated."""
     n = len(lane)
-    x, y, z, yaw, curv = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    out = np.empty((5, n))             # one block: each returned array costs a boxing
+    x, y, z, yaw, curv = out[0], out[1], out[2], out[3], out[4]
     for j in range(n):
         ln = lane[j]
         k = offset[ln] + minimum(maximum(s[j], 0.0), length[ln])
@@ -348,7 +349,7 @@ def sample_lanes(lane, s, key, seg, length, offset, start, last):
         z[j] = seg[4, i] + seg[5, i] * f
         yaw[j] = seg[6, i] + dh * f
         curv[j] = dh * inv
-    return x, y, z, yaw, curv
+    return out
 
 
 @kernel

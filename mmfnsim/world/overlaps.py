@@ -39,7 +39,7 @@ def box_overlap_scalar(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb) -> bool:
 
 @kernel
 def contact_pairs(x, y, z, radius, yaw, ex, ey, lane, s, half_len, n_npc, level_gap):
-    """Index pairs (i < j, sorted) of overlapping boxes with i an NPC row (rows below ``n_npc``; the rest are
+    """Index pairs (rows i, j; i < j, sorted) of overlapping boxes with i an NPC row (rows below ``n_npc``; the rest are
     walkers, which NPCs hit but which are not tested against each other).
 
     Sort-and-sweep on x over the bounding circles, then the same level (``level_gap``), then two NPCs on the
@@ -48,7 +48,7 @@ def contact_pairs(x, y, z, radius, yaw, ex, ey, lane, s, half_len, n_npc, level_
     n = len(x)
     out_i, out_j = [], []
     if n < 2:
-        return np.array(out_i, np.int64), np.array(out_j, np.int64)
+        return np.empty((2, 0), np.int64)
     reach = 2.0 * radius.max()
     order = np.argsort(x, kind="mergesort")
     xs = x[order]
@@ -72,6 +72,8 @@ def contact_pairs(x, y, z, radius, yaw, ex, ey, lane, s, half_len, n_npc, level_
             if box_overlap_scalar(x[i], y[i], yaw[i], ex[i], ey[i], x[j], y[j], yaw[j], ex[j], ey[j]):
                 out_i.append(i)
                 out_j.append(j)
-    pi, pj = np.array(out_i, np.int64), np.array(out_j, np.int64)
-    o = np.argsort(pi * n + pj)
-    return pi[o], pj[o]
+    pairs = np.empty((2, len(out_i)), np.int64)
+    o = np.argsort(np.array(out_i, np.int64) * n + np.array(out_j, np.int64))
+    for q in range(len(o)):
+        pairs[0, q], pairs[1, q] = out_i[o[q]], out_j[o[q]]
+    return pairs

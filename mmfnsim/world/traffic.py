@@ -353,7 +353,7 @@ class TrafficManager:
         else:
             okind = o_lane = self._no_lanes
             o_s = o_d = lz = lyaw = oz = oex = oey = ovx = ovy = self._no_floats
-        occ_lane, occ_s, occ_rear, occ_v, occ_kind, o_idx, o_lane = lane_occupants(
+        (occ_lane, occ_kind), (occ_s, occ_rear, occ_v), (o_idx, o_lane) = lane_occupants(
             lane, s, self.half_len, v, shadow, self.lc_from, self.lc_ds, o_lane, o_s, o_d, net.width, lz, lyaw, oz,
             oex, oey, ovx, ovy, okind, LEVEL_GAP)
         # leaders on the same lane, the next two plan lanes and sibling junction lanes (rows 0-3); with
@@ -381,7 +381,7 @@ class TrafficManager:
         G[5] = self.stop_abs - front
 
         # -- IDM toward min(limit, curvature caps) behind the closest constraint
-        v_new, ds, static, kind, held = idm_step(
+        (v_new, ds, held), static, kind = idm_step(
             G, V, bound_kind, bool(m), v, lane, n1, on_j, to_end, self._cap, self.speed_mult, self._side,
             self.bound_t, dt, cfg.still_speed, cfg.lc_range, cfg.lc_standoff, cfg.b_max, cfg.b_comf, cfg.s0,
             cfg.headway, self._idm_k, cfg.a_max)
@@ -434,7 +434,7 @@ class TrafficManager:
             lane = lane_new
         self.lane, self.s, self.v = lane, s_new, v_new
         x, y, z, yaw, curv = net.sample(lane, s_new)
-        c, sn, vx, vy = lane_poses(yaw, v_new)           # wraps yaw in place
+        c, sn, vx, vy = lane_poses(yaw, v_new)           # wraps yaw in place; rows of one block
         self._cos, self._sin = c, sn
         if lat_any:
             x, y, yaw, vx, vy = self._lateral(dt, v_new * dt, x, y, yaw, vx, vy, c, sn)
@@ -496,7 +496,7 @@ class TrafficManager:
         kind_out = np.full(n, NPC)
         ox, oy, oz, oyaw, oex, oey, ovx, ovy = obs
         c, sn = self._cos, self._sin
-        pi, pj, hit, gp, sweep, reach = probe_pairs(
+        (pi, pj), (hit, sweep), (gp, reach) = probe_pairs(
             self.x, self.y, self.z, c, sn, self.curv, self.lat, self.half_w, self.half_len, self.radius, ox, oy,
             oz, oyaw, oex, oey, ovx, ovy, okind == WALKER, cfg.probe_range, cfg.still_speed, self._tan_lc,
             LEVEL_GAP, cfg.path_margin, SWEEP_STEP)
@@ -700,7 +700,7 @@ class TrafficManager:
         of the non-NPC road users on lanes, or None.
         """
         cfg = self.cfg
-        k, res0, must_hold, sign_hold, before_line, has_light, to_stop, te, fr, may = junction_holds(
+        k, (res0, must_hold, sign_hold, before_line, has_light, may), (to_stop, te, fr) = junction_holds(
             self._no_lanes if rows is None else rows, rows is None, self._dead_ends, n1, on_j, front, to_end, self.v,
             self.lane, self._jl, self.res, self.still_t, has_lead, self.sign_done, self.stopped_for, self.wait_since,
             self.stop_abs, self.light_hold, self.light_of_lane, self.stop_of_lane, self.sign_of_lane,

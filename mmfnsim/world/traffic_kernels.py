@@ -17,7 +17,8 @@ VEHICLE, WALKER, PROP, NPC = 0, 1, 2, -1     # kinds of lane occupants (as in tr
 @kernel
 def probe_pairs(x, y, z, c, sn, curv, lat, half_w, half_len, radius, ox, oy, oz, oyaw, oex, oey, ovx, ovy,
                 walker, probe_range, still_speed, tan_lc, level_gap, margin, step):
-    """Every (NPC, non-NPC road user) pair closer than ``probe_range``, in row-major order, with
+    """Every (NPC, non-NPC road user) pair closer than ``probe_range``, in row-major order, as row blocks
+    (NPC, road user), (hit, sweep), (gap, reach):
 
     * ``hit``: a moving road user or a walker on the NPC's predicted path (a parabola along its heading and
       curvature, converging to the lane centre by ``tan_lc`` while it changes lanes), ahead of it;
@@ -33,9 +34,8 @@ def probe_pairs(x, y, z, c, sn, curv, lat, half_w, half_len, radius, ox, oy, oz,
             rx, ry = ox[j] - x[i], oy[j] - y[i]
             if rx * rx + ry * ry < r2:
                 count += 1
-    pi, pj = np.empty(count, np.int64), np.empty(count, np.int64)
-    hit, sweep = np.zeros(count, np.bool_), np.zeros(count, np.bool_)
-    gap, reach = np.empty(count), np.empty(count)
+    pairs, flags, dist = np.empty((2, count), np.int64), np.zeros((2, count), np.bool_), np.empty((2, count))
+    pi, pj, hit, sweep, gap, reach = pairs[0], pairs[1], flags[0], flags[1], dist[0], dist[1]
     k = 0
     for i in range(n):
         for j in range(m):
@@ -60,7 +60,7 @@ def probe_pairs(x, y, z, c, sn, curv, lat, half_w, half_len, radius, ox, oy, oz,
             sweep[k] = still and level and dx > -half_len[i] - lon_ext
             reach[k] = np.sqrt(rx * rx + ry * ry) + radius[i] + np.hypot(oex[j], oey[j]) + margin + step
             k += 1
-    return pi, pj, hit, gap, sweep, reach
+    return pairs, flags, dist
 
 
 @kernel
@@ -163,12 +163,12 @@ def idm_step(G, V, bk, kinds, v, lane, n1, on_j, to_end, cap, speed_mult, side, 
     """IDM toward min(limit, curvature caps) behind the closest constraint of ``G`` / ``V``, the step
     clipped so that no NPC passes it.  With ``kinds``, an NPC held by a stationary vehicle or prop within
     ``lc_range`` (``static``) keeps ``lc_standoff`` of extra room where a neighbour lane may take it past.
-    Returns (new speed, step, static, kind behind the constraint, time held by a static one)."""
+    Returns rows (new speed, step, time held by a static one), static, the kind behind the constraint."""
     n = len(v)
-    v_new, ds = np.empty(n), np.empty(n)
+    out = np.zeros((3, n))                 # rows: new speed, step, time held
+    v_new, ds, held = out[0], out[1], out[2]
     static = np.zeros(n, np.bool_)
     kind = np.full(n, NPC, np.int64)
-    held = np.zeros(n)
     for i in range(n):
         best = 0
         for r in range(1, 6):
@@ -197,33 +197,33 @@ def idm_step(G, V, bk, kinds, v, lane, n1, on_j, to_end, cap, speed_mult, side, 
             step = limit
             vn = step / dt
         v_new[i], ds[i] = vn, step
-    return v_new, ds, static, kind, held
+    return out, static, kind
 
 
 @kernel
 def lane_poses(yaw, v):
-    """Headings wrapped to [-pi, pi), their cosines and sines, and the velocities along them (in place of
-    ``yaw``; returns c, s, vx, vy)."""
+    """Headings wrapped to [-pi, pi) (in place of ``yaw``); returns rows cos, sin, vx, vy of the
+    velocities ``v`` along them."""
     n = len(v)
-    c, sn, vx, vy = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    out = np.empty((4, n))
     for i in range(n):
         h = np.mod(yaw[i] + np.pi, 2 * np.pi) - np.pi
         yaw[i] = h
-        c[i], sn[i] = np.cos(h), np.sin(h)
-        vx[i], vy[i] = v[i] * c[i], v[i] * sn[i]
-    return c, sn, vx, vy
+        c, sn = np.cos(h), np.sin(h)
+        out[0, i], out[1, i], out[2, i], out[3, i] = c, sn, v[i] * c, v[i] * sn
+    return out
 
 
 @kernel
 def motion_rates(vx, vy, yaw, old_vx, old_vy, old_yaw, dt):
-    """Accelerations and yaw rates over one tick of ``dt``."""
+    """Rows ax, ay, yaw rate over one tick of ``dt``."""
     n = len(vx)
-    ax, ay, rate = np.empty(n), np.empty(n), np.empty(n)
+    out = np.empty((3, n))
     for i in range(n):
-        ax[i] = (vx[i] - old_vx[i]) / dt
-        ay[i] = (vy[i] - old_vy[i]) / dt
-        rate[i] = (np.mod(yaw[i] - old_yaw[i] + np.pi, 2 * np.pi) - np.pi) / dt
-    return ax, ay, rate
+        out[0, i] = (vx[i] - old_vx[i]) / dt
+        out[1, i] = (vy[i] - old_vy[i]) / dt
+        out[2, i] = (np.mod(yaw[i] - old_yaw[i] + np.pi, 2 * np.pi) - np.pi) / dt
+    return out
 
 
 @kernel
@@ -297,8 +297,8 @@ def swept_hits(rows, ox, oy, oyaw, oex, oey, reach, x, y, s, lat, lane, plan, ra
             if not (lane_at >= 0 and d <= ends[deep - 1]):
                 continue
             one_lane[0], one_s[0] = lane_at, d - (-s[r] if idx == 0 else ends[idx - 1])
-            px, py, _, pyaw, _ = sample_lanes(one_lane, one_s, key, seg, length, offset, start, last)
-            bx, by, byaw = px[0], py[0], pyaw[0]
+            pose = sample_lanes(one_lane, one_s, key, seg, length, offset, start, last)
+            bx, by, byaw = pose[0, 0], pose[1, 0], pose[3, 0]
             if lat[r] != 0.0:
                 off = np.sign(lat[r]) * maximum(abs(lat[r]) - d * tan_lc, 0.0)
                 bx, by = bx - np.sin(byaw) * off, by + np.cos(byaw) * off
@@ -319,9 +319,9 @@ def junction_holds(rows, full, dead_ends, n1, on_j, front, to_end, v, lane, jl, 
     ``stop_abs`` / ``light_hold`` / ``res`` / ``stopped_for`` / ``sign_done`` / ``wait_since``.
 
     ``full``: every NPC (stop points reset first), else only ``rows``.  Returns the NPCs heading into a
-    junction within ``horizon`` (``k``) and, per such NPC: the reservation of its next lane, whether a light
-    or a stop sign holds it, whether it is before its stop line, has a light, the distances to its stop
-    line and lane end, its front, and whether it may request its path now (``may``)."""
+    junction within ``horizon`` (``k``) and, per such NPC, the rows: the reservation of its next lane,
+    whether a light or a stop sign holds it, whether it is before its stop line, has a light and may
+    request its path now; then its distances to its stop line and lane end and its front."""
     n = len(v)
     if full:
         stop_abs[:] = INF
@@ -346,10 +346,10 @@ def junction_holds(rows, full, dead_ends, n1, on_j, front, to_end, v, lane, jl, 
         if jl[n1[i]] >= 0 and not on_j[i] and to_end[i] < horizon + v[i] * v[i] * brake_k:
             k[q] = i
             q += 1
-    res0, must_hold, sign_hold = np.empty(count, np.bool_), np.empty(count, np.bool_), np.empty(count, np.bool_)
-    before_line, has_light, may = np.empty(count, np.bool_), np.empty(count, np.bool_), np.empty(count, np.bool_)
-    to_stop, te, fr = np.empty(count), np.empty(count), np.empty(count)
-    comfortable = np.empty(count, np.bool_)
+    flags, dist = np.zeros((7, count), np.bool_), np.empty((3, count))
+    res0, must_hold, sign_hold, before_line, has_light, may, comfortable = \
+        flags[0], flags[1], flags[2], flags[3], flags[4], flags[5], flags[6]
+    to_stop, te, fr = dist[0], dist[1], dist[2]
     any_sign = False
     for q in range(count):
         i = k[q]
@@ -385,7 +385,7 @@ def junction_holds(rows, full, dead_ends, n1, on_j, front, to_end, v, lane, jl, 
             wait_since[i] = frame
         may[q] = wants and not must_hold[q] and not sign_hold[q] and (states_ext[light_of_lane[lane[i]]] == GREEN
                                                                       or not comfortable[q])
-    return k, res0, must_hold, sign_hold, before_line, has_light, to_stop, te, fr, may
+    return k, flags[:6], dist
 
 
 @kernel
@@ -483,19 +483,21 @@ def path_conflicts(path, keep, res, plan, lane, s, half_len, jl, moving_jl, conf
 @kernel
 def lane_occupants(lane, s, half_len, v, shadow, lc_from, lc_ds, o_lane, o_s, o_d, width, lz, lyaw, oz, oex, oey,
                    ovx, ovy, okind, level_gap):
-    """Everything that occupies a lane, as (lane, s, rear s, speed along the lane, kind): the NPCs, the other
+    """Everything that occupies a lane, as rows (lane, kind) and (s, rear s, speed along the lane): the NPCs, the other
     road users projected onto a lane they stand on (within half its width plus their own, on its level),
-    then the old lane of NPCs half-way through a lane change (``shadow``).  Also returns which road users
-    are on a lane and their lanes."""
+    then the old lane of NPCs half-way through a lane change (``shadow``).  Also returns the rows (road
+    user, lane) of the road users on a lane."""
     n = len(lane)
     on = [j for j in range(len(o_lane))
           if o_d[j] < 0.5 * width[o_lane[j]] + oey[j] and abs(lz[j] - oz[j]) < level_gap]
     total = n + len(on) + len(shadow)
-    occ_lane, occ_kind = np.empty(total, np.int64), np.full(total, NPC, np.int64)
-    occ_s, occ_rear, occ_v = np.empty(total), np.empty(total), np.empty(total)
+    ints, floats = np.full((2, total), NPC, np.int64), np.empty((3, total))
+    occ_lane, occ_kind, occ_s, occ_rear, occ_v = ints[0], ints[1], floats[0], floats[1], floats[2]
     for i in range(n):
         occ_lane[i], occ_s[i], occ_rear[i], occ_v[i] = lane[i], s[i], s[i] - half_len[i], v[i]
-    o_idx = np.array(on, np.int64)
+    road_users = np.empty((2, len(on)), np.int64)            # rows: road user, its lane
+    for q in range(len(on)):
+        road_users[0, q], road_users[1, q] = on[q], o_lane[on[q]]
     for q in range(len(on)):
         j, t = on[q], n + q
         occ_lane[t], occ_s[t], occ_rear[t] = o_lane[j], o_s[j], o_s[j] - oex[j]
@@ -505,4 +507,4 @@ def lane_occupants(lane, s, half_len, v, shadow, lc_from, lc_ds, o_lane, o_s, o_
         r, t = shadow[q], n + len(on) + q
         sh = s[r] + lc_ds[r]
         occ_lane[t], occ_s[t], occ_rear[t], occ_v[t] = lc_from[r], sh, sh - half_len[r], v[r]
-    return occ_lane, occ_s, occ_rear, occ_v, occ_kind, o_idx, o_lane[o_idx]
+    return ints, floats, road_users

@@ -481,7 +481,7 @@ class World:
             groups.append((w, w.ids, w.x - w.vx * dt, w.y - w.vy * dt, w.yaw, w.x, w.y, w.yaw))
         top = 0.0
         for mgr, ids, x0, y0, yaw0, x1, y1, yaw1 in groups:
-            near, vx, vy, wz, fastest = _near_motion(x0, y0, yaw0, x1, y1, yaw1, mgr.z, fl.s.x, fl.s.y, fl.z,
+            near, (vx, vy, wz), fastest = _near_motion(x0, y0, yaw0, x1, y1, yaw1, mgr.z, fl.s.x, fl.s.y, fl.z,
                                                      self.ACTIVE_RADIUS ** 2, LEVEL_GAP, dt)
             for k in (near != mgr.in_physics).nonzero()[0]:     # only actors that cross the radius
                 ph.set_active(int(ids[k]), bool(near[k]))
@@ -632,11 +632,12 @@ class World:
 
 @kernel
 def _near_motion(x0, y0, yaw0, x1, y1, yaw1, z, fx, fy, fz, r2, level_gap, dt):
-    """Which actors start the tick within ``sqrt(r2)`` of a controlled vehicle on its level, their velocity
-    and yaw rate over the tick (where near) and the highest of those speeds (0 when none)."""
+    """Which actors start the tick within ``sqrt(r2)`` of a controlled vehicle on its level, the rows vx, vy,
+    yaw rate of their motion over the tick (where near) and the highest of those speeds (0 when none)."""
     n = len(x0)
     near = np.zeros(n, np.bool_)
-    vx, vy, wz = np.zeros(n), np.zeros(n), np.zeros(n)
+    motion = np.zeros((3, n))
+    vx, vy, wz = motion[0], motion[1], motion[2]
     top = 0.0
     for k in range(n):
         for r in range(len(fx)):
@@ -647,4 +648,4 @@ def _near_motion(x0, y0, yaw0, x1, y1, yaw1, z, fx, fy, fz, r2, level_gap, dt):
             vx[k], vy[k] = (x1[k] - x0[k]) / dt, (y1[k] - y0[k]) / dt
             wz[k] = (np.mod(yaw1[k] - yaw0[k] + np.pi, 2 * np.pi) - np.pi) / dt
             top = max(top, np.hypot(vx[k], vy[k]))
-    return near, vx, vy, wz, top
+    return near, motion, top
