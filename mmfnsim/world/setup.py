@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import weakref
 
 import numpy as np
 import shapely
@@ -141,10 +142,17 @@ def _object_type_id(obj) -> str:
     return bps.STATIC_OBJECT
 
 
+_SOLIDS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()     # Town -> solid_objects(town)
+_SHAPES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()     # Town -> _static_shapes(town)
+
+
 def solid_objects(town) -> list[tuple[object, shapely.Polygon]]:
     """(object, footprint polygon) of the map objects the World makes solid: a height of 0.3 m or more,
-    a real footprint, and not a marking (crosswalks, parking spaces...)."""
-    got = []
+    a real footprint, and not a marking (crosswalks, parking spaces...).  Computed once per Town."""
+    got = _SOLIDS.get(town)
+    if got is not None:
+        return got
+    got = _SOLIDS[town] = []
     for obj in town.objects:
         kind = f"{obj.type} {obj.name}".lower()
         if obj.height < 0.3 or any(w in kind for w in NON_SOLID_OBJECTS) or len(obj.footprint) < 3:
@@ -157,18 +165,29 @@ def solid_objects(town) -> list[tuple[object, shapely.Polygon]]:
     return got
 
 
+def _static_shapes(town) -> tuple[list[tuple[np.ndarray, str]], np.ndarray]:
+    """The convex pieces (points, type id) of the solid map objects (their hull when nearly convex, else
+    a triangulation) and the objects' centroids; computed once per Town."""
+    got = _SHAPES.get(town)
+    if got is None:
+        pieces, centroids = [], []
+        for obj, poly in solid_objects(town):
+            tid = _object_type_id(obj)
+            centroids.append(np.asarray(poly.centroid.coords)[0])
+            if abs(poly.convex_hull.area - poly.area) < 0.05 * max(poly.area, 1e-6):
+                pieces.append((np.asarray(poly.convex_hull.exterior.coords)[:-1], tid))
+                continue
+            pieces += [(np.asarray(tri.exterior.coords)[:-1], tid)
+                       for tri in shapely.get_parts(shapely.constrained_delaunay_triangles(poly))]
+        got = _SHAPES[town] = (pieces, np.asarray(centroids, float).reshape(-1, 2))
+    return got
+
+
 def add_static_geometry(physics, town, signals) -> None:
     """Map objects with a height as static shapes (id 0); signal posts the map has no object for as poles."""
-    solid_xy = []
-    for obj, poly in solid_objects(town):
-        tid = _object_type_id(obj)
-        solid_xy.append(np.asarray(poly.centroid.coords)[0])
-        if abs(poly.convex_hull.area - poly.area) < 0.05 * max(poly.area, 1e-6):
-            physics.add_static_polygon(np.asarray(poly.convex_hull.exterior.coords)[:-1], 0, tid)
-            continue
-        for tri in shapely.get_parts(shapely.constrained_delaunay_triangles(poly)):
-            physics.add_static_polygon(np.asarray(tri.exterior.coords)[:-1], 0, tid)
-    near = np.asarray(solid_xy, float).reshape(-1, 2)
+    pieces, near = _static_shapes(town)
+    for points, tid in pieces:
+        physics.add_static_polygon(points, 0, tid)
     for sig in signals:
         if len(near) and np.hypot(near[:, 0] - sig.position[0], near[:, 1] - sig.position[1]).min() < 1.5:
             continue

@@ -211,10 +211,9 @@ class TrafficManager:
 
     def _fill_plan(self, lane: int) -> np.ndarray:
         plan = np.full(PLAN, -1, np.int64)
-        cur = np.array([lane])
+        cur = int(lane)
         for k in range(PLAN):
-            cur = self._choose(cur)
-            plan[k] = cur[0]
+            cur = plan[k] = self._choose_one(cur)
         return plan
 
     def _grow(self, n: int) -> np.ndarray:
@@ -249,6 +248,16 @@ class TrafficManager:
         pick = self._ok_idx[np.minimum(self._ok_ptr[lv] + k, len(self._ok_idx) - 1)]
         out[valid] = np.where(n > 0, pick, -1)
         return out
+
+    def _choose_one(self, lane: int) -> int:
+        """:meth:`_choose` of one lane (the same draw from the Generator)."""
+        if lane < 0:
+            return -1
+        n = int(self._ok_n[lane])
+        u = self.rng.random()
+        if n <= 0:
+            return -1
+        return int(self._ok_idx[min(int(self._ok_ptr[lane]) + min(int(u * n), n - 1), len(self._ok_idx) - 1)])
 
     def add(self, actor_id: int, bp, lane: int, s: float, speed: float = 0.0) -> None:
         """Add an NPC at arc length ``s`` of network lane ``lane``."""
