@@ -127,6 +127,7 @@ class World:
         self.physics = PhysicsSpace() if physics else None
         self.collision_events: list[CollisionEvent] = []
         self._snapshot_cache: Snapshot | None = None
+        self._snapshot_lights = None          # the controller's states array the cached snapshot shows
         self._snapshot_layout = None  # (raw ids, sort order, sorted ids, type ids, kinds) while no actor comes or goes
         self._npc_contacts: set[tuple[int, int]] = set()
         self._hasher = hashlib.sha256()
@@ -569,15 +570,18 @@ class World:
         Cached until the next tick or state change (as CARLA's data provider caches a tick's actor
         states); light states are always current.
         """
-        cached = self._snapshot_cache
+        cached, states = self._snapshot_cache, self.lights.states
         if cached is not None:
-            if np.array_equal(cached.light_states, self.lights.states):
+            # the controller replaces its states array on every change, so the same array is the same states
+            if states is self._snapshot_lights or np.array_equal(cached.light_states, states):
+                self._snapshot_lights = states
                 return cached
-            light_states = self.lights.states.copy()
+            light_states = states.copy()
             light_states.setflags(write=False)
             self._snapshot_cache = dataclasses.replace(cached, light_states=light_states)
-            return self._snapshot_cache
-        self._snapshot_cache = self._build_snapshot()
+        else:
+            self._snapshot_cache = self._build_snapshot()
+        self._snapshot_lights = states
         return self._snapshot_cache
 
     def _build_snapshot(self) -> Snapshot:
