@@ -10,6 +10,8 @@ only the first run after an install pays the compilation (a few seconds).
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 
@@ -46,3 +48,49 @@ def interp(x, xp, fp):
         return fp[j]
     slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
     return slope * (x - xp[j]) + fp[j]
+
+
+@kernel
+def _square_split(x):
+    """x * x as an exact (hi, lo) pair (Dekker's product with Veltkamp's split)."""
+    t = x * 134217729.0                 # 2 ** 27 + 1
+    hi = t - (t - x)
+    lo = x - hi
+    p = hi * hi
+    q = hi * lo + lo * hi
+    z = p + q
+    return z, p - z + q + lo * lo
+
+
+@kernel
+def py_hypot(x, y):
+    """``math.hypot(x, y)`` of CPython (3.8+: scaled, compensated, then one differential correction), so that
+    a kernel gives the plain-Python result where that matters; libm's ``hypot`` differs in about 0.6 % of
+    the last bits."""
+    x, y = abs(x), abs(y)
+    if np.isinf(x) or np.isinf(y):
+        return np.inf
+    if np.isnan(x) or np.isnan(y):
+        return np.nan
+    top = x if x > y else y
+    if top == 0.0:
+        return top
+    _, e = math.frexp(top)
+    if e < -1023:                       # subnormal: outside anything this project measures
+        return math.hypot(x, y)
+    scale = math.ldexp(1.0, -e)
+    csum, frac1, frac2 = 1.0, 0.0, 0.0
+    for v in (x * scale, y * scale):
+        hi, lo = _square_split(v)
+        s = csum + hi
+        frac2 += hi - (s - csum)
+        csum = s
+        frac1 += lo
+    h = math.sqrt(csum - 1.0 + (frac1 + frac2))
+    hi, lo = _square_split(h)
+    s = csum - hi
+    frac2 += -hi - (s - csum)
+    csum = s
+    frac1 -= lo
+    h += (csum - 1.0 + (frac1 + frac2)) / (2.0 * h)
+    return h / scale

@@ -1,10 +1,11 @@
 """Exact k nearest neighbours of points among fixed 2D points, cheaper per call than a k-d tree.
 
 scipy's ``cKDTree.query`` costs about 50 us per call whatever the tree size, and simulation code asks
-for a few points every tick.  :class:`PointGrid` buckets the points in square cells (a dense grid in
+for single points every tick.  :class:`PointGrid` buckets the points in square cells (a dense grid in
 CSR form): the 3 x 3 cells around a query hold its answer whenever its k-th distance does not reach
 past them, which a compiled kernel checks; the k-d tree answers the rest.  Same neighbours and
-distances as the tree, bit for bit (ties between equal distances aside).
+distances as the tree, bit for bit (ties between equal distances aside: the grid takes the lowest
+index).
 """
 
 from __future__ import annotations
@@ -66,8 +67,13 @@ class PointGrid:
         return (d, i) if k == 1 else (d[0], i[0])
 
     def query_points(self, x: np.ndarray, y: np.ndarray, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
-        """Nearest neighbours of many points, shaped as ``cKDTree.query``: (n,) for k = 1, else (n, k)."""
+        """Nearest neighbours of many points, shaped as ``cKDTree.query``: (n,) for k = 1, else (n, k).
+
+        One point goes through the grid, several through the tree: equal distances (lanes that start at
+        the same point) are broken as each does, and simulation results depend on which lane wins."""
         x, y = np.atleast_1d(np.asarray(x, float)), np.atleast_1d(np.asarray(y, float))
+        if len(x) != 1:
+            return self.tree.query(np.column_stack([x, y]), k)
         d, i, ok = _grid_query(x, y, int(k), self._x, self._y, self._order, self._start, self._c0[0], self._c0[1],
                                self._nx, self._ny, self.cell)
         if not ok.all():

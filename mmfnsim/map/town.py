@@ -18,7 +18,7 @@ from scipy.spatial import cKDTree
 
 from mmfnsim.errors import MapError
 from mmfnsim.geometry.frames import GeoReference
-from mmfnsim.jit import kernel
+from mmfnsim.jit import kernel, py_hypot
 from mmfnsim.map import cache
 from mmfnsim.map.build import build_lanes
 from mmfnsim.map.features import FeatureBuilder, Signal, StaticObject
@@ -652,11 +652,11 @@ def _best_segment(cand, x, y, z, has_z, px, py, pz, width, along, lop, last, cou
         sx, sy = px[b] - ax, py[b] - ay
         l2 = sx * sx + sy * sy
         u = 0.0 if l2 <= 0 else min(max(((x - ax) * sx + (y - ay) * sy) / l2, 0.0), 1.0)
-        d = np.hypot(x - ax - sx * u, y - ay - sy * u)
+        d = py_hypot(x - ax - sx * u, y - ay - sy * u)
         inside = d <= 0.5 * (width[a] + (width[b] - width[a]) * u) + 1e-9
         if has_z:
             dz = abs(z - (pz[a] + (pz[b] - pz[a]) * u))
-            score = np.hypot(d, dz) + (0.0 if inside and dz < same_level_dz else 1e6)
+            score = py_hypot(d, dz) + (0.0 if inside and dz < same_level_dz else 1e6)
         else:
             score = d + (0.0 if inside else 1e6)
         if score < best[0]:
