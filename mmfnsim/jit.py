@@ -64,7 +64,7 @@ def _square_split(x):
 
 @kernel
 def py_hypot(x, y):
-    """``math.hypot(x, y)`` of CPython (3.8+: scaled, compensated, then one differential correction), so that
+    """``math.hypot(x, y)`` of CPython (3.10+: scaled, compensated, then one differential correction), so that
     a kernel gives the plain-Python result where that matters; libm's ``hypot`` differs in about 0.6 % of
     the last bits."""
     x, y = abs(x), abs(y)

@@ -1,9 +1,12 @@
 """The compiled kernels against the numpy formulations they replace (bit for bit)."""
 
+import math
+
+import numba
 import numpy as np
 import pytest
 
-from mmfnsim.jit import interp, maximum, minimum
+from mmfnsim.jit import interp, maximum, minimum, py_hypot
 from mmfnsim.map import Town
 from mmfnsim.world.lanes import LaneNetwork
 from mmfnsim.world.overlaps import box_overlap_scalar, boxes_overlap, contact_pairs
@@ -25,6 +28,23 @@ def test_interp_matches_numpy():
     xs = np.concatenate([np.random.default_rng(0).uniform(-10, 150, 2000), xp, [np.nan]])
     got = np.array([interp(float(x), xp, fp) for x in xs])
     assert np.array_equal(got, np.interp(xs, xp, fp), equal_nan=True)
+
+
+@numba.njit
+def _hypots(a, b):
+    return np.array([py_hypot(a[i], b[i]) for i in range(len(a))])
+
+
+def test_py_hypot_is_pythons_math_hypot_bit_for_bit():
+    rng = np.random.default_rng(4)
+    a = rng.normal(0.0, 3.0, 200_000) * rng.choice([1e-4, 1.0, 1e4], 200_000)
+    b = rng.normal(0.0, 3.0, 200_000)
+    want = np.array([math.hypot(x, y) for x, y in zip(a.tolist(), b.tolist())])
+    assert np.array_equal(_hypots(a, b), want)
+    assert (want != np.hypot(a, b)).any()          # libm's hypot differs: the reason for py_hypot
+    for x, y in ((0.0, 0.0), (-3.0, 4.0), (math.inf, 1.0), (1e308, 1e308)):
+        assert py_hypot(x, y) == math.hypot(x, y)
+    assert math.isnan(py_hypot(math.nan, 1.0))
 
 
 def _sample_numpy(net, lane, s):

@@ -69,13 +69,12 @@ class PointGrid:
     def query_points(self, x: np.ndarray, y: np.ndarray, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
         """Nearest neighbours of many points, shaped as ``cKDTree.query``: (n,) for k = 1, else (n, k).
 
-        One point goes through the grid, several through the tree: equal distances (lanes that start at
-        the same point) are broken as each does, and simulation results depend on which lane wins."""
+        Equal distances (lanes that start at the same point) are broken by the lowest index for one
+        point and as the tree does for several (simulation results depend on which lane wins, so the
+        grid hands those points to the tree)."""
         x, y = np.atleast_1d(np.asarray(x, float)), np.atleast_1d(np.asarray(y, float))
-        if len(x) != 1:
-            return self.tree.query(np.column_stack([x, y]), k)
         d, i, ok = _grid_query(x, y, int(k), self._x, self._y, self._order, self._start, self._c0[0], self._c0[1],
-                               self._nx, self._ny, self.cell)
+                               self._nx, self._ny, self.cell, len(x) != 1)
         if not ok.all():
             rest = (~ok).nonzero()[0]
             d_t, i_t = self.tree.query(np.column_stack([x[rest], y[rest]]), k)
@@ -84,13 +83,15 @@ class PointGrid:
 
 
 @kernel
-def _grid_query(qx, qy, k, px, py, order, start, c0x, c0y, nx, ny, h):
+def _grid_query(qx, qy, k, px, py, order, start, c0x, c0y, nx, ny, h, ties_to_tree):
     """The k nearest points of each query among its 3 x 3 cells (stable on equal distances), and whether
-    that answer is exact (k candidates, the k-th no farther than the cells reach)."""
+    that answer is exact (k candidates, the k-th no farther than the cells reach; with ``ties_to_tree``
+    also no two equal distances among the k + 1 nearest)."""
     n = len(qx)
     dist, idx = np.empty((n, k)), np.empty((n, k), np.int64)
     ok = np.zeros(n, np.bool_)
-    bd, bi = np.empty(k), np.empty(k, np.int64)
+    keep = k + 1 if ties_to_tree else k      # one more to see a tie at the k-th place
+    bd, bi = np.empty(keep), np.empty(keep, np.int64)
     for q in range(n):
         x, y = qx[q], qy[q]
         if not (np.isfinite(x) and np.isfinite(y)):
@@ -106,17 +107,23 @@ def _grid_query(qx, qy, k, px, py, order, start, c0x, c0y, nx, ny, h):
                 p = order[t]
                 dx, dy = px[p] - x, py[p] - y
                 d2 = dx * dx + dy * dy
-                pos = min(got, k)
+                pos = min(got, keep)
                 while pos > 0 and bd[pos - 1] > d2:
                     pos -= 1
-                if pos < k:
-                    for s in range(min(got, k - 1), pos, -1):
+                if pos < keep:
+                    for s in range(min(got, keep - 1), pos, -1):
                         bd[s], bi[s] = bd[s - 1], bi[s - 1]
                     bd[pos], bi[pos] = d2, p
                 got += 1
         if got < k:
             continue
         reach = min(x - (cx - 1) * h, (cx + 2) * h - x, y - (cy - 1) * h, (cy + 2) * h - y)
+        if ties_to_tree:                        # points outside lie at >= reach: strictly farther
+            tied = not bd[k - 1] < reach * reach
+            for s in range(1, min(got, keep)):
+                tied |= bd[s] == bd[s - 1]
+            if tied:
+                continue
         if bd[k - 1] <= reach * reach:          # nothing outside the 3 x 3 cells can be nearer
             ok[q] = True
             for s in range(k):

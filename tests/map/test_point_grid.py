@@ -35,3 +35,15 @@ def test_query_points_is_shaped_and_valued_like_the_kd_tree(n, k):
     d, i = grid.query_points(q[:, 0], q[:, 1], k)
     d_ref, i_ref = tree.query(q, k)
     assert d.shape == np.shape(d_ref) and np.array_equal(i, i_ref) and np.array_equal(d, d_ref)
+
+
+@pytest.mark.parametrize("k", [1, 4])
+def test_several_points_break_ties_as_the_kd_tree(k):
+    rng = np.random.default_rng(7)
+    base = rng.random((200, 2)) * 50
+    pts = np.concatenate([base, base[:80], base[:40]])          # coincident points, as lanes that start together
+    grid, tree = PointGrid(pts), cKDTree(pts)
+    q = np.concatenate([base[:80] + rng.normal(0, 0.3, (80, 2)), rng.random((80, 2)) * 50])
+    d, i = grid.query_points(q[:, 0], q[:, 1], k)
+    d_ref, i_ref = tree.query(q, k)
+    assert np.array_equal(i, i_ref) and np.array_equal(d, d_ref)
