@@ -10,7 +10,6 @@ from mmfnsim.jit import interp, maximum, minimum, py_hypot
 from mmfnsim.map import Town
 from mmfnsim.world.lanes import LaneNetwork
 from mmfnsim.world.overlaps import box_overlap_scalar, boxes_overlap, contact_pairs
-from mmfnsim.world.traffic_kernels import box_overlap_sat
 
 TOWN = "mmfnsim/towns/Brookside.xodr"
 
@@ -72,12 +71,24 @@ def _boxes(rng, n):
             rng.uniform(0.3, 1.5, n))
 
 
-def test_the_swept_path_box_test_is_boxes_overlap():
+def _boxes_overlap_numpy(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb):
+    """The numpy formulation boxes_overlap had before its kernel."""
+    ca, sa, cb, sb = np.cos(yawa), np.sin(yawa), np.cos(yawb), np.sin(yawb)
+    dx, dy = xb - xa, yb - ya
+    sep = np.zeros(np.shape(dx), bool)
+    for ux, uy in ((ca, sa), (-sa, ca), (cb, sb), (-sb, cb)):
+        ra = exa * np.abs(ca * ux + sa * uy) + eya * np.abs(-sa * ux + ca * uy)
+        rb = exb * np.abs(cb * ux + sb * uy) + eyb * np.abs(-sb * ux + cb * uy)
+        sep |= np.abs(dx * ux + dy * uy) > ra + rb
+    return ~sep
+
+
+def test_the_swept_path_box_test_matches_the_numpy_formula():
     rng = np.random.default_rng(2)
     a, b = _boxes(rng, 20000), _boxes(rng, 20000)
-    want = boxes_overlap(*a, *b)
-    got = np.array([box_overlap_sat(*(float(v[i]) for v in a), *(float(v[i]) for v in b)) for i in range(20000)])
-    assert 1000 < want.sum() < 19000 and np.array_equal(got, want)
+    want = _boxes_overlap_numpy(*a, *b)
+    assert 1000 < want.sum() < 19000 and np.array_equal(boxes_overlap(*a, *b), want)
+    assert boxes_overlap(*(v[:3].reshape(3, 1) for v in a), *(v[:2] for v in b)).shape == (3, 2)   # broadcasts
 
 
 def test_contact_pairs_are_the_overlapping_npc_pairs():

@@ -10,16 +10,40 @@ from mmfnsim.jit import kernel
 
 
 def boxes_overlap(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb) -> np.ndarray:
-    """Separating-axis test for pairs of oriented rectangles (all arguments are arrays of pairs)."""
+    """Separating-axis test for pairs of oriented rectangles (all arguments are arrays of pairs, broadcast)."""
+    args = np.broadcast_arrays(*(np.asarray(v, float) for v in (xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb)))
+    return _boxes_overlap(*(np.array(a).ravel() for a in args)).reshape(args[0].shape)
+
+
+@kernel
+def _boxes_overlap(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb):
+    out = np.empty(len(xa), np.bool_)
+    for i in range(len(xa)):
+        out[i] = box_overlap_sat(xa[i], ya[i], yawa[i], exa[i], eya[i], xb[i], yb[i], yawb[i], exb[i], eyb[i])
+    return out
+
+
+@kernel
+def box_overlap_sat(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb):
+    """One pair of :func:`boxes_overlap`: the projections on the four axes of both boxes (the swept-path
+    test; :func:`box_overlap_scalar` is the cheaper form the contact and spawn tests use)."""
     ca, sa, cb, sb = np.cos(yawa), np.sin(yawa), np.cos(yawb), np.sin(yawb)
     dx, dy = xb - xa, yb - ya
-    sep = np.zeros(np.shape(dx), bool)
-    for ux, uy in ((ca, sa), (-sa, ca), (cb, sb), (-sb, cb)):
-        proj_d = np.abs(dx * ux + dy * uy)
-        ra = exa * np.abs(ca * ux + sa * uy) + eya * np.abs(-sa * ux + ca * uy)
-        rb = exb * np.abs(cb * ux + sb * uy) + eyb * np.abs(-sb * ux + cb * uy)
-        sep |= proj_d > ra + rb
-    return ~sep
+    for axis in range(4):
+        if axis == 0:
+            ux, uy = ca, sa
+        elif axis == 1:
+            ux, uy = -sa, ca
+        elif axis == 2:
+            ux, uy = cb, sb
+        else:
+            ux, uy = -sb, cb
+        proj_d = abs(dx * ux + dy * uy)
+        ra = exa * abs(ca * ux + sa * uy) + eya * abs(-sa * ux + ca * uy)
+        rb = exb * abs(cb * ux + sb * uy) + eyb * abs(-sb * ux + cb * uy)
+        if proj_d > ra + rb:
+            return False
+    return True
 
 
 @kernel

@@ -163,8 +163,6 @@ class TrafficManager:
         self._no_floats = np.zeros(0)
         self._G = np.zeros((6, 0))
         self._V = np.zeros((6, 0))
-        self._f_rear = self._f_rear_buf
-        self._aranges: dict[int, np.ndarray] = {}
         self._respawn_pts = None
         self._sweep_memo: dict = {}
         self._last_respawn = -INF
@@ -220,18 +218,6 @@ class TrafficManager:
         self._G = np.zeros((6, n))
         self._V = np.zeros((6, n))
         return self._G
-
-    def _arange(self, n: int) -> np.ndarray:
-        a = self._aranges.get(n)
-        if a is None:
-            a = self._aranges[n] = np.arange(n)
-        return a
-
-    def _inf_n(self, n: int) -> np.ndarray:
-        return np.full(n, INF)
-
-    def _green_n(self, n: int) -> np.ndarray:
-        return np.full(n, int(LightState.GREEN))
 
     # -- membership -----------------------------------------------------------------------------
     def _choose(self, lanes: np.ndarray) -> np.ndarray:
@@ -373,7 +359,6 @@ class TrafficManager:
             to_end, n1, n2, self._len, self._off, self._jl, self._f_rear_buf, self._f_v_buf, self._f_idx_buf,
             self._f_sib_buf, net.sib_idx, net.sib_overlap, self._sib_lanes, self._sib_starts, G, V, bool(m),
             cfg.still_speed, cfg.probe_range - 8.0)
-        self._f_rear = self._f_rear_buf
         on_j = self._jl[lane] >= 0
         if m:
             bound_kind[4] = self._probe(G, V, obs, okind)
@@ -751,7 +736,7 @@ class TrafficManager:
             dest = self._path(busy_rows)[2]
             dest = np.where(dest >= 0, dest, len(net))
             demand = np.bincount(dest, weights=need[busy_rows], minlength=len(net) + 1)
-        free = np.where(self._jl[exit_lane] >= 0, INF, np.minimum(self._f_rear[exit_lane],
+        free = np.where(self._jl[exit_lane] >= 0, INF, np.minimum(self._f_rear_buf[exit_lane],
                                                                    self._len[exit_lane] + 50.0))
         ok = (exit_lane >= 0) & (free - demand[exit_lane] >= need[req])
         exit_blocked = ~ok

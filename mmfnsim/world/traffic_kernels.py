@@ -7,6 +7,7 @@ import numpy as np
 
 from mmfnsim.jit import kernel, maximum, minimum
 from mmfnsim.world.lanes import sample_lanes
+from mmfnsim.world.overlaps import box_overlap_sat
 from mmfnsim.world.snapshot import LightState
 
 INF = 1e9
@@ -224,28 +225,6 @@ def motion_rates(vx, vy, yaw, old_vx, old_vy, old_yaw, dt):
         out[1, i] = (vy[i] - old_vy[i]) / dt
         out[2, i] = (np.mod(yaw[i] - old_yaw[i] + np.pi, 2 * np.pi) - np.pi) / dt
     return out
-
-
-@kernel
-def box_overlap_sat(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb):
-    """:func:`mmfnsim.world.overlaps.boxes_overlap` of one pair, with its arithmetic (the four axes of both boxes)."""
-    ca, sa, cb, sb = np.cos(yawa), np.sin(yawa), np.cos(yawb), np.sin(yawb)
-    dx, dy = xb - xa, yb - ya
-    for axis in range(4):
-        if axis == 0:
-            ux, uy = ca, sa
-        elif axis == 1:
-            ux, uy = -sa, ca
-        elif axis == 2:
-            ux, uy = cb, sb
-        else:
-            ux, uy = -sb, cb
-        proj_d = abs(dx * ux + dy * uy)
-        ra = exa * abs(ca * ux + sa * uy) + eya * abs(-sa * ux + ca * uy)
-        rb = exb * abs(cb * ux + sb * uy) + eyb * abs(-sb * ux + cb * uy)
-        if proj_d > ra + rb:
-            return False
-    return True
 
 
 @kernel
