@@ -5,12 +5,12 @@ DIR/.cache/<key>/cache.json      format, config, dataset, routes, per-sample rou
 DIR/.cache/<key>/<name>.npy      one array over all samples: rgb, lidar, map (uint8), lanes, radar, ... labels
 ```
 
-``key`` hashes the bytes of ``DIR/index.json``, :data:`~mmfn.preprocess.PREPROCESS_VERSION`, this
-module's :data:`CACHE_FORMAT` and the config, so a dataset that grew, new preprocessing code or
-another config gets a new cache; after a successful build the dataset's stale caches of the same
-config (older index or code) are deleted.  A build writes into ``.cache/.tmp-<key>-<pid>`` and
-renames it, so a killed build never leaves a cache that is used (its temp folder is removed by the
-next build).  The arrays are opened as read-only memory maps.
+``key`` hashes the bytes of ``DIR/index.json`` and the finished routes it lists,
+:data:`~mmfn.preprocess.PREPROCESS_VERSION`, this module's :data:`CACHE_FORMAT` and the config,
+so a dataset that grew, new preprocessing code or another config gets a new cache; after a
+successful build the dataset's stale caches of the same config (older index or code) are deleted.
+A build writes into ``.cache/.tmp-<key>-<pid>`` and renames it, so a killed build never leaves a
+cache that is used (its temp folder is removed by the next build).  The arrays are opened as read-only memory maps.
 
 Samples follow mmfn-spec 6.3 (:func:`sample_frames`); a frame file that cannot be decoded
 (truncated PNG / npz / JSON, ...) removes the samples that need it, and is listed with its
@@ -101,8 +101,11 @@ def open_dataset(path: str | Path) -> DatasetFolder:
     fmt = index.get("format") if isinstance(index, dict) else None
     if fmt != FORMAT:
         raise DatasetError(f"format {fmt!r}, expected {FORMAT!r}", file=str(p / INDEX))
-    routes = tuple(Route(str(r["key"]), str(r["folder"]), str(r["town"]), int(r["frames"]))
-                   for r in index.get("routes", ()) if (p / r["folder"] / ROUTE_FILE).is_file())
+    try:
+        routes = tuple(Route(str(r["key"]), str(r["folder"]), str(r["town"]), int(r["frames"]))
+                       for r in index.get("routes", ()) if (p / r["folder"] / ROUTE_FILE).is_file())
+    except (KeyError, TypeError, ValueError) as err:
+        raise DatasetError(f"malformed route entry ({type(err).__name__}: {err})", file=str(p / INDEX)) from None
     if not routes:
         raise DatasetError("no finished route in the dataset", file=str(p))
     return DatasetFolder(p, data, routes)
@@ -120,8 +123,8 @@ def sample_frames(frames: int) -> range:
 
 def cache_key(folder: DatasetFolder, cfg: PreprocessConfig) -> str:
     h = hashlib.sha256(folder.index_bytes)
-    h.update(json.dumps({"format": CACHE_FORMAT, "version": PREPROCESS_VERSION, "config": cfg.to_dict()},
-                        sort_keys=True).encode())
+    h.update(json.dumps({"format": CACHE_FORMAT, "version": PREPROCESS_VERSION, "config": cfg.to_dict(),
+                         "routes": [r.key for r in folder.routes]}, sort_keys=True).encode())
     return h.hexdigest()[:20]
 
 
@@ -159,8 +162,7 @@ class SampleCache:
 
     def array(self, name: str) -> np.ndarray:
         if name not in self._arrays:
-            a = np.load(self.path / f"{name}.npy", mmap_mode="r")
-            self._arrays[name] = a
+            self._arrays[name] = np.load(self.path / f"{name}.npy", mmap_mode="r")
         return self._arrays[name]
 
     @property
@@ -175,10 +177,6 @@ class SampleCache:
     @property
     def skipped_samples(self) -> int:
         return int(self.meta["skipped"]["samples"])
-
-    def towns(self) -> np.ndarray:
-        """(len,) the town of each sample."""
-        return np.array([r.town for r in self.routes], object)[self.sample_route]
 
 
 def get_cache(dataset: str | Path | DatasetFolder, cfg: PreprocessConfig, *, workers: int = 1,
@@ -301,14 +299,34 @@ def _route_labels(route_dir: Path, route: Route) -> tuple[list, dict[int, str]]:
 
 
 def _build(folder: DatasetFolder, cfg: PreprocessConfig, out: Path, workers: int, progress: bool) -> None:
-    from tqdm import tqdm
-
     out.mkdir(parents=True)
     specs = _specs(cfg)
     candidates = [(r, k) for r, route in enumerate(folder.routes) for k in sample_frames(route.frames)]
-    n0 = len(candidates)
-    arrays = _open_rows(out, specs, "w+", n0)
-    tasks, skipped, dead = [], [], np.zeros(n0, bool)
+    tasks, skipped, dead = _write_labels(folder, _open_rows(out, specs, "w+", len(candidates)))
+    for row, file, reason in _run(tasks, out, cfg, workers, progress, f"cache {folder.path.name}"):
+        dead[row] = True
+        r, k = candidates[row]
+        skipped.append({"route": folder.routes[r].key, "frame": k, "file": file, "reason": reason, "samples": 1})
+    keep = np.flatnonzero(~dead)
+    if len(keep) < len(candidates):
+        _compact(out, specs, keep)
+    route_of = np.array([candidates[i][0] for i in keep], np.int64)
+    order = {rt.key: i for i, rt in enumerate(folder.routes)}
+    skipped.sort(key=lambda s: (order[s["route"]], s["frame"], s["file"]))
+    counts = np.bincount(route_of, minlength=len(folder.routes))
+    meta = {"format": CACHE_FORMAT, "version": PREPROCESS_VERSION, "config": cfg.to_dict(),
+            "dataset": {"path": str(folder.path.resolve()), "index_sha256": folder.sha},
+            "arrays": {k: {"shape": list(s), "dtype": np.dtype(d).name} for k, (s, d) in specs.items()},
+            "routes": [{"key": rt.key, "folder": rt.folder, "town": rt.town, "frames": rt.frames, "samples": int(c)}
+                       for rt, c in zip(folder.routes, counts)],
+            "samples": {"route": route_of.tolist(), "frame": [candidates[i][1] for i in keep]},
+            "skipped": {"samples": int(len(candidates) - len(keep)), "frames": skipped}}
+    F.write_atomic(out / TABLE, F.json_bytes(meta))
+
+
+def _write_labels(folder: DatasetFolder, arrays: dict[str, np.ndarray]) -> tuple[list, list, np.ndarray]:
+    """Labels of every candidate row from the measurements; the frame tasks, skipped records, dead rows."""
+    tasks, skipped, dead = [], [], np.zeros(len(arrays["waypoints"]), bool)
     row = 0
     for route in folder.routes:
         route_dir = folder.path / route.folder
@@ -321,51 +339,37 @@ def _build(folder: DatasetFolder, cfg: PreprocessConfig, out: Path, workers: int
             if any(meas[j - 1] is None for j in range(i, i + PRED_LEN + 1)):
                 dead[row] = True
             else:
-                m = meas[i - 1]
-                arrays["waypoints"][row] = waypoint_labels(meas, i - 1)     # list index = file number - 1
+                m = meas[i - 1]                                                 # list index = file number - 1
+                arrays["waypoints"][row] = waypoint_labels(meas, i - 1)
                 arrays["steer"][row], arrays["throttle"][row] = m["steer"], m["throttle"]
                 arrays["brake"][row] = float(m["brake"])
                 tasks.append((row, str(route_dir), i, m))
             row += 1
     for a in arrays.values():
         a.flush()
-    del arrays
-    bar = tqdm(total=len(tasks), unit="frame", desc=f"cache {folder.path.name}", disable=not progress,
-               dynamic_ncols=True)
-    if workers > 1 and len(tasks) > 1:
-        ctx = multiprocessing.get_context("fork")
-        with ctx.Pool(workers, _init_worker, (out, cfg.to_dict())) as pool:
-            results = []
-            for res in pool.imap_unordered(_frame_task, tasks, chunksize=4):
-                results.append(res)
-                bar.update()
-    else:
-        _init_worker(out, cfg.to_dict(), pool=False)
-        results = []
-        for t in tasks:
-            results.append(_frame_task(t))
-            bar.update()
-        _WORKER.clear()
-    bar.close()
-    for row, file, reason in sorted(results, key=lambda x: x[0]):
-        if file is not None:
-            dead[row] = True
-            r, k = candidates[row]
-            skipped.append({"route": folder.routes[r].key, "frame": k, "file": file, "reason": reason, "samples": 1})
-    keep = np.flatnonzero(~dead)
-    if len(keep) < n0:
-        _compact(out, specs, keep)
-    route_of = np.array([candidates[i][0] for i in keep], np.int64)
-    order = {rt.key: i for i, rt in enumerate(folder.routes)}
-    skipped.sort(key=lambda s: (order[s["route"]], s["frame"], s["file"]))
-    meta = {"format": CACHE_FORMAT, "version": PREPROCESS_VERSION, "config": cfg.to_dict(),
-            "dataset": {"path": str(folder.path.resolve()), "index_sha256": folder.sha},
-            "arrays": {k: {"shape": list(s), "dtype": np.dtype(d).name} for k, (s, d) in specs.items()},
-            "routes": [{"key": rt.key, "folder": rt.folder, "town": rt.town, "frames": rt.frames, "samples": int(c)}
-                       for rt, c in zip(folder.routes, np.bincount(route_of, minlength=len(folder.routes)))],
-            "samples": {"route": route_of.tolist(), "frame": [candidates[i][1] for i in keep]},
-            "skipped": {"samples": int(n0 - len(keep)), "frames": skipped}}
-    F.write_atomic(out / TABLE, F.json_bytes(meta))
+    return tasks, skipped, dead
+
+
+def _run(tasks: list, out: Path, cfg: PreprocessConfig, workers: int, progress: bool, desc: str) -> list[tuple]:
+    """Every frame task, in ``workers`` processes (fork) or here; the failures (row, file, reason) by row."""
+    from tqdm import tqdm
+
+    results = []
+    with tqdm(total=len(tasks), unit="frame", desc=desc, disable=not progress, dynamic_ncols=True) as bar:
+        if workers > 1 and len(tasks) > 1:
+            with multiprocessing.get_context("fork").Pool(workers, _init_worker, (out, cfg.to_dict())) as pool:
+                for res in pool.imap_unordered(_frame_task, tasks, chunksize=4):
+                    results.append(res)
+                    bar.update()
+        else:
+            _init_worker(out, cfg.to_dict(), pool=False)
+            try:
+                for t in tasks:
+                    results.append(_frame_task(t))
+                    bar.update()
+            finally:
+                _WORKER.clear()
+    return sorted(r for r in results if r[1] is not None)
 
 
 def _compact(out: Path, specs: dict, keep: np.ndarray, chunk: int = 256) -> None:

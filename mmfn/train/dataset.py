@@ -119,7 +119,7 @@ def _rank(seed: int, key: str) -> str:
 
 
 def split_routes(caches: Sequence[SampleCache], *, val: Sequence[SampleCache] = (), val_towns: Sequence[str] = (),
-                 val_fraction: float = 0.0, seed: int = 0) -> tuple[list[Part], list[Part]]:
+                 val_fraction: float | None = None, seed: int = 0) -> tuple[list[Part], list[Part]]:
     """Whole routes into (training, validation) parts; never one route in both.
 
     Validation gets every route of the ``val`` caches (separate datasets), the routes of
@@ -137,6 +137,7 @@ def split_routes(caches: Sequence[SampleCache], *, val: Sequence[SampleCache] = 
     if unknown:
         raise DatasetError(f"no route of town {unknown[0]!r} in the training datasets",
                            hint=f"towns: {', '.join(sorted(towns))}")
+    val_fraction = val_fraction or 0.0
     if not 0.0 <= val_fraction < 1.0:
         raise DatasetError(f"--val-fraction {val_fraction} outside [0, 1)")
     counts = [np.bincount(c.sample_route, minlength=len(c.routes)) for c in caches]
@@ -160,7 +161,7 @@ def split_routes(caches: Sequence[SampleCache], *, val: Sequence[SampleCache] = 
 
 
 def load_datasets(data: Sequence[str | Path], cfg: PreprocessConfig, *, val: Sequence[str | Path] = (),
-                  val_towns: Sequence[str] = (), val_fraction: float = 0.0, seed: int = 0,
+                  val_towns: Sequence[str] = (), val_fraction: float | None = None, seed: int = 0,
                   names: Sequence[str] | None = None, workers: int = 1, progress: bool = True,
                   cache_root: str | Path | None = None) -> tuple[DrivingDataset, DrivingDataset | None]:
     """(training, validation or None when none was asked for) over the folders ``data`` (+ ``val``).

@@ -31,7 +31,8 @@ def test_samples_are_the_frames_preprocessed_with_their_labels(meadowvale, cpu_c
     assert [(r.key, r.town, r.frames) for r in cache.routes] == [
         (f"routes_meadowvale_short/{i}", "Meadowvale", 11) for i in range(3)]
     # F = 11 frames per route -> input frames 1 .. F - 6 = 5 (files numbered from 1)
-    assert cache.sample_frame.tolist() == [1, 2, 3, 4, 5] * 3 and cache.sample_route.tolist() == [0] * 5 + [1] * 5 + [2] * 5
+    assert cache.sample_frame.tolist() == [1, 2, 3, 4, 5] * 3
+    assert cache.sample_route.tolist() == [0] * 5 + [1] * 5 + [2] * 5
     assert (cache.path.parent.parent, cache.path.parent.name) == (meadowvale, ".cache")
     for s in (0, 7, 14):
         route = cache.routes[cache.sample_route[s]]

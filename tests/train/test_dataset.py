@@ -27,8 +27,11 @@ def test_bad_folders_raise_one_line_errors(tmp_path, meadowvale):
     (cases["foreign"] / "index.json").write_text(json.dumps({"format": "transfuser/1", "routes": []}))
     cases["broken"].mkdir()
     (cases["broken"] / "index.json").write_text("{")
+    cases["malformed"] = tmp_path / "malformed"
+    cases["malformed"].mkdir()
+    (cases["malformed"] / "index.json").write_text(json.dumps({"format": "mmfn-dataset/1", "routes": [{"key": 1}]}))
     messages = {"missing": "no such dataset folder", "empty": "empty folder", "noindex": "no index.json",
-                "foreign": "format 'transfuser/1'", "broken": "unreadable JSON"}
+                "foreign": "format 'transfuser/1'", "broken": "unreadable JSON", "malformed": "malformed route entry"}
     for name, path in cases.items():
         with pytest.raises(DatasetError, match=messages[name]) as err:
             load_datasets([path], CPU, progress=False)
