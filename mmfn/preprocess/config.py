@@ -63,8 +63,9 @@ class PreprocessConfig:
         return cls(**{**d, "lidar": LidarGrid(**lidar)})
 
 
-# Lanes per recorded vector map (4874 frames of 5 towns' short routes): p50 75, p90 145, p99 204,
-# max 249 (Gridford's junctions; a sweep over every lane of the 6 towns also peaks at 249).  PAPER
-# keeps 256 (nothing truncated); CPU 192 truncates 1.7 % of the frames (7 % of Gridford's).
+# Lanes per recorded vector map (9102 frames of short routes in the 6 towns): p50 72, p90 127,
+# p99 191, p99.9 218, max 249 (Gridford's junctions; a pose every 5 m along every lane of the 6
+# towns also peaks at 249).  PAPER keeps 256 (nothing truncated); CPU 192 truncates 1.0 % of the
+# frames (4.6 % of Gridford's).
 PAPER = PreprocessConfig()
 CPU = PreprocessConfig(image_size=128, lidar=LidarGrid(x_bins=128, y_bins=128), map_size=128, max_lanes=192)
