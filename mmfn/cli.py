@@ -1,4 +1,4 @@
-"""Console entry points ``mmfn-eval`` and ``mmfn-train`` (``mmfn-collect`` is in cli_collect)."""
+"""Console entry point ``mmfn-eval`` (``mmfn-collect`` is in cli_collect, ``mmfn-train`` in mmfn.train.cli)."""
 
 from __future__ import annotations
 
@@ -89,15 +89,6 @@ def eval_main(routes, agent, agent_config, scenarios, scenario_choice, maps_dir,
         click.echo(f"results: {checkpoint} (and {Path(checkpoint).with_suffix('.csv')})")
     except MmfnError as err:
         _fail(err)
-
-
-def _not_yet(name: str) -> None:
-    click.echo(f"{name}: not implemented yet", err=True)
-    sys.exit(2)
-
-
-def train_main() -> None:
-    _not_yet("mmfn-train")
 
 
 if __name__ == "__main__":
