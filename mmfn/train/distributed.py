@@ -14,7 +14,6 @@ from dataclasses import dataclass
 
 import torch
 import torch.distributed as dist
-import torch.distributed.nn.functional as dist_fn
 from torch import nn
 
 __all__ = ["Dist", "GlobalBatchNorm2d", "init_distributed", "shard", "wrap_model"]
@@ -51,6 +50,22 @@ def shard(batch: list[int] | range, d: Dist) -> list[int]:
     return list(batch[d.rank * n:(d.rank + 1) * n])
 
 
+class _SumOverRanks(torch.autograd.Function):
+    """all_reduce(SUM) whose backward sums the gradients over the ranks as well."""
+
+    @staticmethod
+    def forward(ctx, x: torch.Tensor) -> torch.Tensor:
+        x = x.clone()
+        dist.all_reduce(x)
+        return x
+
+    @staticmethod
+    def backward(ctx, grad: torch.Tensor) -> torch.Tensor:
+        grad = grad.clone()
+        dist.all_reduce(grad)
+        return grad
+
+
 class GlobalBatchNorm2d(nn.BatchNorm2d):
     """BatchNorm2d whose training statistics span every rank's batch (gloo-capable SyncBatchNorm).
 
@@ -62,7 +77,7 @@ class GlobalBatchNorm2d(nn.BatchNorm2d):
             return super().forward(x)
         n = torch.tensor([x.shape[0] * x.shape[2] * x.shape[3]], dtype=x.dtype, device=x.device)
         sums = torch.cat([x.sum((0, 2, 3)), (x * x).sum((0, 2, 3)), n])
-        sums = dist_fn.all_reduce(sums)
+        sums = _SumOverRanks.apply(sums)
         c = x.shape[1]
         count = sums[-1]
         mean = sums[:c] / count
@@ -82,7 +97,9 @@ def _global_batchnorm(module: nn.Module) -> nn.Module:
         if type(child) is nn.BatchNorm2d:
             new = GlobalBatchNorm2d(child.num_features, child.eps, child.momentum, child.affine,
                                     child.track_running_stats)
-            new.load_state_dict(child.state_dict())
+            new.weight, new.bias = child.weight, child.bias        # the same Parameters: the optimiser holds them
+            new.running_mean, new.running_var = child.running_mean, child.running_var
+            new.num_batches_tracked = child.num_batches_tracked
             setattr(module, name, new)
         else:
             _global_batchnorm(child)
