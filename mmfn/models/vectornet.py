@@ -10,6 +10,7 @@ Zero-padded nodes make spurious vectors to (0, 0); as in MMFN they take part in 
 from __future__ import annotations
 
 import torch
+import torch.nn.functional as F
 from torch import Tensor, nn
 
 MASKED = -1e9  # MMFN MaskSelfAttention masked_fill value
@@ -27,27 +28,37 @@ class SubgraphLayer(nn.Module):
 
 
 class Subgraph(nn.Module):
-    """Per layer: h = layer(h); h = concat(h, max over vectors); finally max over vectors -> (B, L, 2*hidden)."""
+    """MMFN: per layer h = layer(h); h = concat(h, max over vectors); finally max over vectors -> (B, L, 2*hidden).
+
+    Computed in an equivalent cheaper form: a layer's Linear on concat(h, max) is W_h h + W_m max, the max
+    term once per lane instead of once per vector; and the final max of concat(h, max h) is concat(max h, max h).
+    """
 
     def __init__(self, d_in: int, hidden: int, n_layers: int):
         super().__init__()
+        self.hidden = hidden
         self.layers = nn.Sequential()
         for i in range(n_layers):
             self.layers.add_module(f"mlp_{i}", SubgraphLayer(d_in, hidden))
             d_in = 2 * hidden
 
     def forward(self, x: Tensor) -> Tensor:
-        for layer in self.layers:
-            x = layer(x)
-            x = torch.cat([x, x.amax(-2, keepdim=True).expand_as(x)], -1)
-        return x.amax(-2)
+        first, *rest = self.layers
+        h = first(x)
+        for layer in rest:
+            linear, norm, act = layer.mlp
+            pooled = h.max(-2, keepdim=True).values
+            w = linear.weight
+            h = act(norm(F.linear(h, w[:, :self.hidden]) + F.linear(pooled, w[:, self.hidden:], linear.bias)))
+        pooled = h.max(-2).values
+        return torch.cat([pooled, pooled], -1)
 
 
 class MaskSelfAttention(nn.Module):
     """Multi-head attention (q/k/v without bias, output Linear); keys past ``lane_count`` masked with -1e9.
 
-    Only the queries named by the caller are evaluated (the encoder reads lane 0 alone); each query's result
-    is the same as in the full L x L attention.
+    Only the queries named by the caller are projected and evaluated (the encoder reads lane 0 alone); each
+    query's result is the same as in the full L x L attention.
     """
 
     def __init__(self, dim: int, heads: int):
@@ -59,9 +70,10 @@ class MaskSelfAttention(nn.Module):
 
     def forward(self, x: Tensor, key_mask: Tensor, queries: slice) -> Tensor:
         b, n, d = x.shape
-        q, k, v = (t.reshape(b, -1, self.heads, d // self.heads).transpose(1, 2)
-                   for t in self.to_qkv(x).chunk(3, -1))
-        q = q[:, :, queries]
+        w = self.to_qkv.weight  # rows: q, k, v
+        q = F.linear(x[:, queries], w[:d])
+        k, v = F.linear(x, w[d:]).chunk(2, -1)
+        q, k, v = (t.reshape(b, -1, self.heads, d // self.heads).transpose(1, 2) for t in (q, k, v))
         dots = (q @ k.transpose(-1, -2)) * self.scale
         dots = dots.masked_fill(~key_mask[:, None, None, :], MASKED)
         y = dots.softmax(-1) @ v

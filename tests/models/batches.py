@@ -7,10 +7,10 @@ import torch
 SIZES = {"paper": {"image": 256, "lidar": 256, "lanes": 12}, "cpu": {"image": 128, "lidar": 128, "lanes": 12}}
 
 
-def make_batch(preset: str, batch: int = 2, seed: int = 0) -> dict[str, torch.Tensor]:
-    """Every input and label name of the plan's table, random but plausible."""
+def make_batch(preset: str, batch: int = 2, seed: int = 0, lanes: int | None = None) -> dict[str, torch.Tensor]:
+    """Every input and label name of the plan's table, random but plausible (``lanes``: Lmax)."""
     g = torch.Generator().manual_seed(seed)
-    s = SIZES[preset]
+    s = {**SIZES[preset], **({"lanes": lanes} if lanes else {})}
     radar = torch.randn(batch, 81, 5, generator=g)
     lane_count = torch.randint(1, s["lanes"] + 1, (batch,), generator=g)
     lanes = torch.randn(batch, s["lanes"], 10, 5, generator=g) * 10

@@ -167,3 +167,34 @@ def test_gat_rejects_inconsistent_sizes():
         RadarGAT(5, 81, 64, 2, 0.2, 0.1, 256, (512, 8, 8))
     with pytest.raises(ModelError, match="mlp_dim"):
         RadarGAT(5, 81, 81, 2, 0.2, 0.1, 300, (512, 8, 8))
+
+
+def literal_mmfn_vectornet(net: VectorNet, lanes: torch.Tensor, lane_count: torch.Tensor) -> torch.Tensor:
+    """MMFN's VectornetEncoder.forward written out literally (concat subgraph, full L x L attention)."""
+    x = torch.cat([lanes[:, :, :-1, 0:2], lanes[:, :, 1:, 0:2], lanes[:, :, 1:, 2:]], -1)
+    for layer in net.lane_subgraph.layers:
+        x = layer(x)
+        x = torch.cat([x, x.max(-2, keepdim=True).values.repeat(1, 1, x.shape[2], 1)], -1)
+    tokens = x.max(-2).values
+    b, n, d = tokens.shape
+    att = net.L2L
+    q, k, v = (t.reshape(b, n, att.heads, -1).transpose(1, 2) for t in att.to_qkv(tokens).chunk(3, -1))
+    mask = torch.zeros(b, 1, n)
+    for i in range(b):
+        mask[i, 0, : lane_count[i]] = 1
+    dots = (q @ k.transpose(-1, -2)) * att.scale
+    dots = dots.masked_fill(mask.unsqueeze(1) == 0, -1e9)
+    tokens = att.to_out((dots.softmax(-1) @ v).transpose(1, 2).reshape(b, n, d))
+    pos = net.pos_emb(torch.zeros(b, n, 2))
+    fused = net.agent_fusion(torch.cat([tokens, pos], -1))
+    return net.generator(fused[:, 0]).view(b, *net.out_shape)
+
+
+def test_vectornet_equals_the_literal_mmfn_formulation():
+    torch.manual_seed(0)
+    net = paper_vectornet(out_shape=(8, 4, 4)).eval()
+    lanes, count_ = _lanes(3, 6), torch.tensor([1, 4, 6])
+    lanes[:, :, 7:] = 0.0  # short lanes: zero-padded nodes, ties in the max-pools
+    with torch.no_grad():
+        torch.testing.assert_close(net(lanes, count_), literal_mmfn_vectornet(net, lanes, count_), rtol=1e-5,
+                                   atol=1e-5)
