@@ -84,17 +84,26 @@ def _list_models(as_json: bool) -> None:
 @click.option("--resume", is_flag=True, help="Continue a killed run in --out.")
 @click.option("--max-batches", default=None, type=click.IntRange(1), help="Batches per epoch (smoke runs).")
 @click.option("--list-models", is_flag=True, help="Print every model with its presets and exit.")
+@click.option("--export-onnx", "export_dir", default=None, type=click.Path(file_okay=False),
+              help="Write CKPT_DIR/model.onnx from a checkpoint (checked against PyTorch) and exit.")
 @click.option("--json", "as_json", is_flag=True, help="With --list-models: JSON.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
 def train_main(model_name, data, val, val_towns, val_fraction, preset, epochs, batch, lr, weight_decay, seed, device,
                amp, workers, threads, val_every, pretrained_backbones, dropout, out, resume, max_batches, list_models,
-               as_json, quiet) -> None:
+               export_dir, as_json, quiet) -> None:
     """Train an MMFN network or a baseline (mmfn-spec 4.7) and write a checkpoint folder."""
     from mmfn.train.loop import TrainConfig, train
 
     try:
         if list_models:
             _list_models(as_json)
+            return
+        if export_dir:
+            from mmfn.train.export import export_onnx
+
+            report = export_onnx(export_dir)
+            click.echo(f"wrote {report['path']} ({report['model']}/{report['preset']}; "
+                       f"max |ONNX - PyTorch| = {report['max_abs_diff']:.1e})")
             return
         missing = [name for name, v in (("--model", model_name), ("--data", data), ("--out", out)) if not v]
         if missing:

@@ -69,7 +69,7 @@ def export_onnx(ckpt_dir: str | Path, check_tol: float = 1e-4) -> dict:
     path = Path(ckpt_dir) / ONNX_FILE
     tmp = path.with_name(f".{path.name}.tmp")
     program = torch.onnx.export(wrapper, args, dynamo=True, input_names=list(names), output_names=list(outputs),
-                                dynamic_shapes=tuple({0: batch} for _ in names), opset_version=18,
+                                dynamic_shapes=(tuple({0: batch} for _ in names),), opset_version=18,
                                 verbose=False)
     program.save(str(tmp))
     tmp.replace(path)
