@@ -1,4 +1,4 @@
-"""One intra-op thread for the model tests."""
+"""One intra-op thread and an isolated torch RNG for every model test."""
 
 from __future__ import annotations
 
@@ -7,9 +7,11 @@ import torch
 
 
 @pytest.fixture(autouse=True)
-def _one_thread():
-    """Small tensors: one intra-op thread is faster, and far faster on a machine shared with other jobs."""
+def _one_thread_own_rng():
+    """Small tensors: one intra-op thread is faster, and far faster on a machine shared with other jobs.
+    Tests that seed torch do so on a forked RNG, leaving the session's global state as it was."""
     threads = torch.get_num_threads()
     torch.set_num_threads(1)
-    yield
+    with torch.random.fork_rng(devices=[]):
+        yield
     torch.set_num_threads(threads)
