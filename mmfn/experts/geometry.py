@@ -140,7 +140,8 @@ def ttc(pa, pb, va, vb, close_dis):
     safe_rv = np.where(nrv > 0, nrv, 1.0)
     miss = np.abs(rp[:, 0] * rv[:, 1] - rp[:, 1] * rv[:, 0]) / safe_rv   # |rp - proj_rv(rp)|
     closing = np.abs(dot) / np.where(nrp > 0, nrp, 1.0)                  # |proj_rp(rv)|
-    out = nrp / np.where(closing > 0, closing, 1.0)
+    with np.errstate(over="ignore"):           # a tiny closing speed: inf, as good as never
+        out = nrp / np.where(closing > 0, closing, 1.0)
     never = (dot < 0) | (nrv < 1e-4) | (miss > close_dis) | (closing <= 0)
     out = np.where(never, NO_COLLISION, out)
     return out

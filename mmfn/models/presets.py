@@ -135,7 +135,8 @@ _CPU_HEAD = HeadConfig(mlp_dims=(128, 64, 64))
 CPU = Preset(
     **_fusion_family(_CPU_RESNET, ResNetConfig(CPU_BLOCKS, CPU_WIDTHS, in_channels=2),
                      GPTConfig(n_layer=1, anchors=(4, 4)), _CPU_HEAD,
-                     VectorNetConfig(out_shape=(CPU_WIDTHS[0], 32, 32)),  # layer-1 map of a 128 px input
+                     VectorNetConfig(hidden=32, pos_dim=32, fusion_dim=64,
+                                     out_shape=(CPU_WIDTHS[0], 32, 32)),  # layer-1 map of a 128 px input
                      GATConfig(mlp_dim=64, out_shape=(CPU_WIDTHS[-1], 4, 4))),
     aim=AIMConfig(image=_CPU_RESNET, head=_CPU_HEAD),
     cilrs=CILRSConfig(image=_CPU_RESNET, hidden=128),

@@ -8,11 +8,11 @@ same config, so a cache or checkpoint built before can be told apart.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
-__all__ = ["CPU", "MMFN_GRID", "PAPER", "PREPROCESS_VERSION", "TF_GRID", "LidarGrid", "PreprocessConfig"]
+__all__ = ["CPU", "LIDAR_GRIDS", "MMFN_GRID", "PAPER", "PREPROCESS_VERSION", "TF_GRID", "LidarGrid", "PreprocessConfig"]
 
 PREPROCESS_VERSION = 1
 
@@ -42,6 +42,7 @@ class LidarGrid:
 MMFN_GRID = LidarGrid()
 #: TransFuser cvpr2021 transfuser/data.py: linspace(-32, 33, 257) x linspace(-32, 0, 257) (spec 3.1, 9 item 6)
 TF_GRID = LidarGrid(x_range=(-32.0, 33.0), y_range=(-32.0, 0.0))
+LIDAR_GRIDS = {"mmfn": MMFN_GRID, "tf": TF_GRID}
 
 
 @dataclass(frozen=True)
@@ -56,6 +57,13 @@ class PreprocessConfig:
         d = asdict(self)
         d["lidar"] = {k: list(v) if isinstance(v, tuple) else v for k, v in d["lidar"].items()}
         return d
+
+    def with_lidar_grid(self, name: str) -> PreprocessConfig:
+        """The same config on the named grid (``mmfn`` or ``tf``, :data:`LIDAR_GRIDS`), bins kept."""
+        if name not in LIDAR_GRIDS:
+            raise ValueError(f"unknown LiDAR grid {name!r} (choose from {', '.join(LIDAR_GRIDS)})")
+        grid = replace(LIDAR_GRIDS[name], x_bins=self.lidar.x_bins, y_bins=self.lidar.y_bins)
+        return replace(self, lidar=grid)
 
     @classmethod
     def from_dict(cls, d: dict) -> PreprocessConfig:

@@ -78,6 +78,8 @@ def _list_models(as_json: bool) -> None:
 @click.option("--val-every", default=1, show_default=True, type=click.IntRange(1))
 @click.option("--pretrained-backbones", default=None, type=click.Path(file_okay=False),
               help="A folder with torchvision's resnet18/resnet34 ImageNet weight files.")
+@click.option("--lidar-grid", default="mmfn", show_default=True, type=click.Choice(["mmfn", "tf"]),
+              help="LiDAR BEV grid: MMFN's (24 m ahead, 8 behind, +-16 m) or TransFuser's (32 m ahead, -32..33 m).")
 @click.option("--dropout", default=None, type=click.FloatRange(0.0, 0.9),
               help="Every dropout probability of the model (default: the preset's, 0.1).")
 @click.option("--out", default=None, help="Checkpoint folder.")
@@ -89,8 +91,8 @@ def _list_models(as_json: bool) -> None:
 @click.option("--json", "as_json", is_flag=True, help="With --list-models: JSON.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
 def train_main(model_name, data, val, val_towns, val_fraction, preset, epochs, batch, lr, weight_decay, seed, device,
-               amp, workers, threads, val_every, pretrained_backbones, dropout, out, resume, max_batches, list_models,
-               export_dir, as_json, quiet) -> None:
+               amp, workers, threads, val_every, pretrained_backbones, lidar_grid, dropout, out, resume, max_batches,
+               list_models, export_dir, as_json, quiet) -> None:
     """Train an MMFN network or a baseline (mmfn-spec 4.7) and write a checkpoint folder."""
     from mmfn.train.loop import TrainConfig, train
 
@@ -115,7 +117,7 @@ def train_main(model_name, data, val, val_towns, val_fraction, preset, epochs, b
                           val_towns=tuple(val_towns), val_fraction=val_fraction, epochs=epochs, batch=batch, lr=lr,
                           weight_decay=weight_decay, seed=seed, device=device, amp=amp, workers=workers,
                           val_every=val_every, resume=resume, threads=threads,
-                          pretrained_backbones=pretrained_backbones, max_batches=max_batches,
+                          pretrained_backbones=pretrained_backbones, lidar_grid=lidar_grid, max_batches=max_batches,
                           overrides={} if dropout is None else {"dropout": dropout})
         summary = train(cfg, echo=click.echo, show_progress=not quiet)
         if summary is not None and summary.get("best_epoch") is not None:

@@ -2,7 +2,8 @@
 
 ``export_onnx(CKPT_DIR)`` writes ``CKPT_DIR/model.onnx`` (torch's dynamo exporter, opset 18) with
 one named input per tensor the model reads (the compact dtypes of the preprocessing: uint8 images,
-float32 vectors) and one output per result, batch dimension dynamic, then checks ONNX Runtime's
+float32 vectors) and one output ``pred_<name>`` per result (CILRS reads ``speed`` and predicts it
+too; ONNX names must be unique), batch dimension dynamic, then checks ONNX Runtime's
 outputs against PyTorch's on a random batch.  :class:`OnnxModel` runs it on ``n`` threads; it is
 the inference path that keeps a learned agent under 10 ms per frame on one CPU thread.
 """
@@ -21,6 +22,7 @@ from mmfnsim.errors import CheckpointError
 __all__ = ["ONNX_FILE", "OnnxModel", "example_inputs", "export_onnx"]
 
 ONNX_FILE = "model.onnx"
+_PRED = "pred_"
 
 
 class _Positional(torch.nn.Module):
@@ -68,7 +70,8 @@ def export_onnx(ckpt_dir: str | Path, check_tol: float = 1e-4) -> dict:
     batch = torch.export.Dim("batch", min=1, max=4096)
     path = Path(ckpt_dir) / ONNX_FILE
     tmp = path.with_name(f".{path.name}.tmp")
-    program = torch.onnx.export(wrapper, args, dynamo=True, input_names=list(names), output_names=list(outputs),
+    program = torch.onnx.export(wrapper, args, dynamo=True, input_names=list(names),
+                                output_names=[_PRED + k for k in outputs],
                                 dynamic_shapes=(tuple({0: batch} for _ in names),), opset_version=18,
                                 verbose=False)
     program.save(str(tmp))
@@ -95,8 +98,9 @@ class OnnxModel:
         opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
         self.session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
         self.inputs = tuple(i.name for i in self.session.get_inputs())
-        self.outputs = tuple(o.name for o in self.session.get_outputs())
+        self._onnx_outputs = [o.name for o in self.session.get_outputs()]
+        self.outputs = tuple(n.removeprefix(_PRED) for n in self._onnx_outputs)
 
     def __call__(self, inputs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        result = self.session.run(list(self.outputs), {k: np.ascontiguousarray(inputs[k]) for k in self.inputs})
+        result = self.session.run(self._onnx_outputs, {k: np.ascontiguousarray(inputs[k]) for k in self.inputs})
         return dict(zip(self.outputs, result))

@@ -59,6 +59,7 @@ class TrainConfig:
     resume: bool = False
     threads: int | None = None          # torch intra-op threads (None: torch's default)
     pretrained_backbones: str | None = None
+    lidar_grid: str = "mmfn"            # the BEV grid of mmfn-spec 3.1: MMFN's, or TransFuser's ("tf")
     overrides: dict = field(default_factory=dict)   # model preset overrides (tests: dropout=0.0)
     max_batches: int | None = None      # per epoch (smoke runs, tests)
 
@@ -190,7 +191,7 @@ def train(cfg: TrainConfig, echo: Callable[[str], None] = print, show_progress: 
         loaded = _load_pretrained(model, cfg.pretrained_backbones)
         echo(f"ImageNet weights loaded into: {', '.join(loaded)}") if d.main else None
     model.to(device)
-    pcfg = preprocess_config(cfg.model, cfg.preset)
+    pcfg = preprocess_config(cfg.model, cfg.preset).with_lidar_grid(cfg.lidar_grid)
     data = open_data(cfg, pcfg, model.inputs, d, show_progress and d.main)
     if data.skipped_frames and d.main:
         echo(f"{data.skipped_frames} undecodable frame file(s) skipped with the samples that need them")

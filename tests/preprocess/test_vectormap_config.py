@@ -46,3 +46,12 @@ def test_configs_round_trip_through_json():
     assert CPU.lidar.x_edges()[[0, -1]].tolist() == PAPER.lidar.x_edges()[[0, -1]].tolist() == [-16, 16]
     assert np.diff(CPU.lidar.y_edges())[0] == pytest.approx(0.25)
     assert PAPER.radar_points == CPU.radar_points == 81
+
+
+def test_with_lidar_grid_keeps_the_bins():
+    tf = CPU.with_lidar_grid("tf")
+    assert (tf.lidar.x_range, tf.lidar.y_range) == (TF_GRID.x_range, TF_GRID.y_range)
+    assert tf.lidar.shape == CPU.lidar.shape and tf.image_size == CPU.image_size
+    assert PAPER.with_lidar_grid("mmfn") == PAPER
+    with pytest.raises(ValueError, match="unknown LiDAR grid 'nope'"):
+        CPU.with_lidar_grid("nope")

@@ -8,7 +8,6 @@ import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -38,16 +37,16 @@ def test_one_batch_overfits(name, meadowvale):
     model = build_model(name, "cpu", seed=0, dropout=0.0)
     batch = {k: torch.from_numpy(v) for k, v in train_ds.get_batch([0, 3, 6, 9]).items()}
     opt = torch.optim.AdamW(model.parameters(), lr=1e-3)
-    start = None
-    for step in range(300):
+    losses = []
+    for _ in range(300):
         loss = model.loss(model(batch), batch)
-        start = start if start is not None else loss.item()
-        if loss.item() < 0.1 * start:
+        losses.append(loss.item())
+        if losses[-1] < 0.1 * losses[0]:
             break
         opt.zero_grad()
         loss.backward()
         opt.step()
-    assert loss.item() < 0.1 * start, f"{name}: {start:.3f} -> {loss.item():.3f} after {step + 1} steps"
+    assert losses[-1] < 0.1 * losses[0], f"{name}: {losses[0]:.3f} -> {losses[-1]:.3f} after {len(losses)} steps"
 
 
 def test_epoch_batches_cover_the_split_once():
@@ -145,6 +144,12 @@ def test_nan_loss_stops_and_keeps_the_last_good_checkpoint(meadowvale, tmp_path,
     model, config = ckpt.load_model(tmp_path / "n")
     assert config["epoch"] == 1 and all(torch.isfinite(p).all() for p in model.state_dict().values()
                                         if p.is_floating_point())
+
+
+def test_transfuser_lidar_grid_goes_into_the_checkpoint(meadowvale, tmp_path):
+    train(_cfg(meadowvale, tmp_path / "g", epochs=1, max_batches=1, lidar_grid="tf"), **QUIET)
+    lidar = json.loads((tmp_path / "g" / ckpt.CONFIG).read_text())["preprocess"]["lidar"]
+    assert lidar["x_range"] == [-32.0, 33.0] and lidar["y_range"] == [-32.0, 0.0] and lidar["x_bins"] == 128
 
 
 def test_resume_with_other_settings_is_refused(meadowvale, tmp_path):
