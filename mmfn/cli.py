@@ -16,19 +16,27 @@ def _fail(err: Exception) -> None:
 
 
 def builtin_agents() -> dict[str, str]:
-    """Every ``--agent`` name: the evaluator's and mmfn's (experts)."""
+    """Every ``--agent`` name: the evaluator's, the experts and the learned agents."""
     from mmfnsim.leaderboard.agents import BUILTIN_AGENTS
 
     agents = dict(BUILTIN_AGENTS)
-    try:
-        from mmfn.experts import BUILTIN_AGENTS as EXPERTS
-    except ImportError:
-        EXPERTS = {}
+    from mmfn.agents import BUILTIN_AGENTS as LEARNED
+    from mmfn.experts import BUILTIN_AGENTS as EXPERTS
+
     agents.update(EXPERTS)
+    agents.update(LEARNED)
     return agents
 
 
 DEFAULT_AGENT = "expert-mmfn"
+
+
+def agent_track(agent: str, builtins: dict[str, str]) -> str:
+    """The track an agent class declares (``TRACK``, as the learned agents do), else SENSORS."""
+    from mmfnsim.leaderboard.agent import load_agent_class
+
+    track = getattr(load_agent_class(agent, builtins), "TRACK", "SENSORS")
+    return str(getattr(track, "value", track))
 
 
 def default_scenarios(routes: str) -> str | None:
@@ -50,7 +58,8 @@ def default_scenarios(routes: str) -> str | None:
               help="Scenario at each trigger: LB1's highest number, or TransFuser's uniform choice.")
 @click.option("--maps", "maps_dir", default=None, type=click.Path(file_okay=False),
               help="A folder of .xodr files for the routes' town names (e.g. CARLA's OpenDrive folder).")
-@click.option("--track", type=click.Choice(["SENSORS", "MAP"]), default="SENSORS", show_default=True)
+@click.option("--track", type=click.Choice(["SENSORS", "MAP"]), default=None,
+              help="The evaluation's track (default: the agent class's TRACK, else SENSORS).")
 @click.option("--checkpoint", default=None, help="Results JSON (default: results/<routes>_<agent>.json).")
 @click.option("--record", "record_dir", default=None, help="Write one rerun .rrd per route into this folder.")
 @click.option("--repetitions", default=1, show_default=True, type=click.IntRange(1))
@@ -78,10 +87,12 @@ def eval_main(routes, agent, agent_config, scenarios, scenario_choice, maps_dir,
             scenarios = None
         if checkpoint is None:
             checkpoint = str(Path("results") / f"{Path(routes).stem}_{Path(agent).stem}.json")
+        builtins = builtin_agents()
+        track = track or agent_track(agent, builtins)
         options = RunOptions(track=Track(track), traffic=traffic, scenario_choice=scenario_choice, seed=seed,
                              agent_config=agent_config, control_loss_noise=control_loss_noise,
                              record_dir=record_dir)
-        cfg = EvalConfig(routes=routes, agent=agent, checkpoint=checkpoint, builtins=builtin_agents(),
+        cfg = EvalConfig(routes=routes, agent=agent, checkpoint=checkpoint, builtins=builtins,
                          scenarios=scenarios, maps_dir=maps_dir, repetitions=repetitions, workers=workers,
                          resume=resume, per_km=per_km, route_ids=tuple(route_ids), options=options)
         evaluate(cfg, show_progress=not quiet)

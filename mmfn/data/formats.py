@@ -29,7 +29,7 @@ import numpy as np
 __all__ = [
     "FOLDERS", "LIDAR_SCALE", "decode_lidar", "encode_lidar", "frame_name", "json_bytes", "load_frame",
     "load_lidar", "load_map", "load_measurements", "load_radar", "load_rgb", "load_vectormap", "npy_bytes",
-    "npz_bytes", "png_bytes", "write_atomic",
+    "npz_bytes", "png_bytes", "quantise_lidar", "write_atomic",
 ]
 
 #: Frame folders; ``measurements`` is written last and marks a complete frame.
@@ -112,6 +112,15 @@ def encode_lidar(current: np.ndarray, previous: np.ndarray | None = None, level:
     q = np.rint(pts.astype(np.float64) * LIDAR_SCALE).astype(np.int16).T
     delta = np.diff(q, axis=1, prepend=np.zeros((4, 1), np.int16))
     return npz_bytes({"delta": delta, "n_current": np.array(len(parts[0]), np.int64)}, level)
+
+
+def quantise_lidar(points: np.ndarray) -> np.ndarray:
+    """(N, 4) float32: ``points`` on the saved grid, equal to ``decode_lidar(encode_lidar(points))``.
+
+    A driving agent applies it to its live sweep, so it sees the values the networks were trained on.
+    """
+    q = np.rint(np.asarray(points, np.float32).reshape(-1, 4).astype(np.float64) * LIDAR_SCALE).astype(np.int16)
+    return (q / LIDAR_SCALE).astype(np.float32)
 
 
 def decode_lidar(data) -> np.ndarray:

@@ -1,8 +1,14 @@
 """Frozen model configurations and the two presets: ``paper`` (the spec's exact sizes) and ``cpu``.
 
+``paper``: 256 px inputs, 256 x 256 LiDAR bins, ResNet-34 / ResNet-18 at widths 64-512, 8 transformer
+layers per scale on an 8 x 8 anchor grid, VectorNet hidden 64. Its parameter counts equal mmfn-spec
+4.8, except that MMFN-VectorNet / -Radar do not build the map ResNet's stem and layer 1 (231,488
+parameters MMFN builds but never uses: VectorNet's output enters at the layer-1 resolution).
+
 ``cpu`` keeps every model's topology (the same branches, the same four fusion scales, the same heads)
-at 128 px inputs / 128 x 128 LiDAR bins with narrower ResNets (one BasicBlock per stage), one transformer
-layer per scale on a 4 x 4 anchor grid and a narrower waypoint MLP.
+at 128 px inputs / 128 x 128 LiDAR bins with narrower ResNets (widths 16-128, one BasicBlock per stage),
+one transformer layer per scale on a 4 x 4 anchor grid, VectorNet hidden 32 and a narrower waypoint
+MLP, sized so that the whole Table II protocol fits a 2-core machine (docs/training.md, "The two presets").
 """
 
 from __future__ import annotations

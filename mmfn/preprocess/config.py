@@ -14,7 +14,7 @@ import numpy as np
 
 __all__ = ["CPU", "LIDAR_GRIDS", "MMFN_GRID", "PAPER", "PREPROCESS_VERSION", "TF_GRID", "LidarGrid", "PreprocessConfig"]
 
-PREPROCESS_VERSION = 1
+PREPROCESS_VERSION = 2                              # 2: command = the target node's (far_command)
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 
 ``frame`` has the keys of :func:`mmfn.data.formats.load_frame` (``rgb`` (H, W, 3) RGB uint8,
 ``lidar`` (N, 4), ``radar`` (N, 5), ``maps`` (256, 256, 3) RGB, ``vectormap`` (L, 10, 5),
-``measurements`` with ``speed``, ``command``, ``x``, ``y``, ``theta``, ``x_command``, ``y_command``);
+``measurements`` with ``speed``, ``far_command``, ``x``, ``y``, ``theta``, ``x_command``, ``y_command``);
 only the keys the requested inputs need must be there.
 """
 
@@ -59,5 +59,5 @@ def frame_inputs(frame: dict, cfg: PreprocessConfig, names=INPUT_NAMES) -> dict[
     if "target_point" in names:
         out["target_point"] = target_point(m).astype(np.float32)
     if "command" in names:
-        out["command"] = np.int64(m["command"])
+        out["command"] = np.int64(m["far_command"])   # the target node's command (mmfn.agents.sensing)
     return {k: np.asarray(v) for k, v in out.items()}

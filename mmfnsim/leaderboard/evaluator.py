@@ -80,9 +80,9 @@ def plan_runs(cfg: EvalConfig) -> list[RouteRun]:
     return runs
 
 
-def _failed_record(run: RouteRun, crash: str, wall: float) -> RouteRecord:
+def _failed_record(run: RouteRun, crash: str, wall: float, failure: str) -> RouteRecord:
     meta = {"route_length": route_length(run.route.keypoints), "duration_game": 0.0, "duration_system": wall,
-            "town": run.route.town, "repetition": run.repetition, "seed": run.options.seed}
+            "town": run.route.town, "repetition": run.repetition, "seed": run.options.seed, "failure": failure}
     return build_record(run.index, run.route.name, [], 0.0, route_status(False, [], crash), meta)
 
 
@@ -95,7 +95,7 @@ def run_one(run: RouteRun, agent: str, builtins: dict[str, str], log_path: str |
         agent_class = load_agent_class(agent, builtins)
     except AgentError as err:
         lines.append(f"route {run.route.id}: {err}")
-        return _failed_record(run, "Agent couldn't be set up", time.perf_counter() - t0), [], lines
+        return _failed_record(run, "Agent couldn't be set up", time.perf_counter() - t0, lines[-1]), [], lines
     try:
         record, icons = run.run(agent_class, Town.shared(run.town_path), lines.append, progress)
         return record, icons, lines
@@ -106,7 +106,7 @@ def run_one(run: RouteRun, agent: str, builtins: dict[str, str], log_path: str |
         if log_path:
             with open(log_path, "a") as fh:
                 fh.write(f"--- route {run.route.id} (index {run.index})\n{traceback.format_exc()}\n")
-    return _failed_record(run, CRASH_SIMULATION, time.perf_counter() - t0), [], lines
+    return _failed_record(run, CRASH_SIMULATION, time.perf_counter() - t0, lines[-1]), [], lines
 
 
 def _pool_job(args):

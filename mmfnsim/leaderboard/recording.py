@@ -2,7 +2,9 @@
 
 Static: the town and the dense route (coloured by RoadOption).  Per tick: every actor, the light
 states, the ego trail, the sensor data the agent asked for (camera images, LiDAR and radar points
-in the world frame) and the infractions as labelled markers where and when they happened.
+in the world frame), what the agent publishes in ``agent.debug_points`` (e.g. a learned agent's
+predicted waypoints and target point) and the infractions as labelled markers where and when they
+happened.
 """
 
 from __future__ import annotations
@@ -21,6 +23,9 @@ OPTION_COLORS = {RoadOption.LANEFOLLOW: (90, 160, 255), RoadOption.LEFT: (255, 1
                  RoadOption.RIGHT: (220, 60, 220), RoadOption.STRAIGHT: (60, 220, 120),
                  RoadOption.CHANGELANELEFT: (255, 255, 80), RoadOption.CHANGELANERIGHT: (255, 255, 80)}
 
+EGO_MOUNT = Mount.from_carla()
+AGENT_COLORS = {"waypoints": (255, 220, 0), "target_point": (255, 60, 60)}
+
 
 class RouteRecorder:
     """Feeds a route's ticks into a rerun recording at ``DIR/<route_id>_rep<N>.rrd``."""
@@ -37,10 +42,16 @@ class RouteRecorder:
         cols = [OPTION_COLORS.get(RoadOption(int(o)), (200, 200, 200)) for o in route.options]
         self.log.rec.log("route/dense", rr.Points3D(pts, colors=cols, radii=0.15), static=True)
 
-    def tick(self, snapshot, input_data: dict, criteria) -> None:
+    def tick(self, snapshot, input_data: dict, criteria, agent_points: dict | None = None) -> None:
+        """One tick; ``agent_points`` = ``{name: (N, 2|3) points in the ego's CARLA frame (x forward, y right)}``."""
         self.log.log_world(self.world, snapshot)
         rec = self.log.rec
         row = snapshot.index_of(snapshot.ego_id)
+        for name, pts in (agent_points or {}).items():
+            local = np.zeros((len(pts), 3))
+            local[:, :np.shape(pts)[1]] = pts
+            world = self._ego_points(snapshot, row, local + np.array([0.0, 0.0, 0.3]))
+            rec.log(f"agent/{name}", rr.Points3D(world, colors=AGENT_COLORS.get(name, (255, 255, 255)), radii=0.25))
         for sid, (_, data) in input_data.items():
             spec = self.specs.get(sid)
             if spec is None:
@@ -66,7 +77,15 @@ class RouteRecorder:
 
     def _world_points(self, snapshot, row: int, sid: str, carla_local: np.ndarray) -> np.ndarray:
         """Sensor-frame points (CARLA axes: x forward, y right, z up) -> world."""
-        pose = sensor_pose(snapshot.position[row], float(snapshot.yaw[row]), self.mounts[sid])
+        return self._to_world(sensor_pose(snapshot.position[row], float(snapshot.yaw[row]), self.mounts[sid]),
+                              carla_local)
+
+    def _ego_points(self, snapshot, row: int, carla_local: np.ndarray) -> np.ndarray:
+        """Ego-frame points (CARLA axes, origin on the ground under the ego's centre) -> world."""
+        return self._to_world(sensor_pose(snapshot.position[row], float(snapshot.yaw[row]), EGO_MOUNT), carla_local)
+
+    @staticmethod
+    def _to_world(pose, carla_local: np.ndarray) -> np.ndarray:
         internal = np.asarray(carla_local, float) * np.array([1.0, -1.0, 1.0])
         return pose.origin + internal @ pose.rotation.T
 

@@ -110,6 +110,7 @@ class _Runner:
         self.progress = progress
         self.icons: list[str] = []
         self.recorder = None
+        self.failure = ""
 
     # -- build -----------------------------------------------------------------------------------
     def _scenarios(self, dense: DenseRoute, world, ego_id: int) -> list[ActiveScenario]:
@@ -163,19 +164,17 @@ class _Runner:
         try:
             agent = self.agent_class(cfg.options.agent_config)
         except Exception as err:  # noqa: BLE001 - any failure of user code
-            crash = CRASH_SETUP
-            self.log(f"route {cfg.route.id}: agent setup failed: {type(err).__name__}: {err}")
+            crash = self._crash(CRASH_SETUP, f"route {cfg.route.id}: agent setup failed: {type(err).__name__}: {err}")
         if agent is not None:
             try:
                 if Track(getattr(agent, "track", Track.SENSORS)) != cfg.options.track:
                     raise SensorError(f"the agent's track is {agent.track}, the evaluation's {cfg.options.track.value}")
                 rig = self._rig(agent.sensors(), world, town)
             except (SensorError, ValueError) as err:
-                crash = CRASH_SENSORS
-                self.log(f"route {cfg.route.id}: invalid sensors: {err}")
+                crash = self._crash(CRASH_SENSORS, f"route {cfg.route.id}: invalid sensors: {err}")
             except Exception as err:  # noqa: BLE001
-                crash = CRASH_SETUP
-                self.log(f"route {cfg.route.id}: agent sensors() failed: {type(err).__name__}: {err}")
+                crash = self._crash(CRASH_SETUP,
+                                    f"route {cfg.route.id}: agent sensors() failed: {type(err).__name__}: {err}")
         if cfg.options.record_dir and not crash:
             from mmfnsim.leaderboard.recording import RouteRecorder
 
@@ -187,8 +186,8 @@ class _Runner:
             try:
                 agent.set_global_plan(gps, world_plan)
             except Exception as err:  # noqa: BLE001
-                crash = CRASH_SETUP
-                self.log(f"route {cfg.route.id}: set_global_plan failed: {type(err).__name__}: {err}")
+                crash = self._crash(CRASH_SETUP,
+                                    f"route {cfg.route.id}: set_global_plan failed: {type(err).__name__}: {err}")
         tick = None
         if not crash:
             crash, tick = self._loop(world, agent, rig, criteria, scenarios, dense)
@@ -208,11 +207,19 @@ class _Runner:
         meta["scenarios"] = [sc.meta() for sc in scenarios]
         meta["duration_game"] = float(world.game_time)
         meta["duration_system"] = time.perf_counter() - wall0
+        if crash:
+            meta["failure"] = self.failure
         status = route_status(outcome.completed, outcome.events, crash)
         record = build_record(cfg.index, cfg.route.name, outcome.events, outcome.route_completion, status, meta)
         if self.recorder is not None:
             self.recorder.finish(record)
         return record, self.icons
+
+    def _crash(self, kind: str, message: str) -> str:
+        """Log why the route fails; the message also goes into the record (``meta.failure``)."""
+        self.log(message)
+        self.failure = message
+        return kind
 
     def _rig(self, sensors, world, town):
         from mmfnsim.sensors.rig import SensorRig
@@ -250,15 +257,14 @@ class _Runner:
             try:
                 input_data = rig.step(snap, world.ego_id) if rig is not None else {}
             except MmfnError as err:
-                self.log(f"route {cfg.route.id}: sensors failed: {err}")
-                return CRASH_SIMULATION, tick
+                return self._crash(CRASH_SIMULATION, f"route {cfg.route.id}: sensors failed: {err}"), tick
             try:
                 control = agent.run_step(input_data, t)
                 if not isinstance(control, VehicleControl) or not control.is_valid():
                     raise AgentError(f"run_step returned an invalid control: {control!r}")
             except Exception as err:  # noqa: BLE001 - a crashing agent fails its route, the evaluation goes on
-                self.log(f"route {cfg.route.id}: agent crashed at t={t:.2f}s: {type(err).__name__}: {err}")
-                return CRASH_AGENT, tick
+                why = f"route {cfg.route.id}: agent crashed at t={t:.2f}s: {type(err).__name__}: {err}"
+                return self._crash(CRASH_AGENT, why), tick
             control.manual_gear_shift = False
             collisions = tuple(e for e in world.collision_events[seen_events:] if e.actor_id == world.ego_id)
             seen_events = len(world.collision_events)
@@ -267,7 +273,7 @@ class _Runner:
             if self.progress is not None and n % 20 == 0:
                 self.progress({"game_time": t, "rc": criteria.route_completion, "infractions": criteria.n_events})
             if self.recorder is not None:
-                self.recorder.tick(snap, input_data, criteria)
+                self.recorder.tick(snap, input_data, criteria, getattr(agent, "debug_points", None))
             if ended:
                 return "", tick
             if cfg.options.max_ticks is not None and n >= cfg.options.max_ticks:

@@ -167,8 +167,16 @@ class Town:
         return cls(arrays, meta, str(path), path.stem, time.perf_counter() - start)
 
     @classmethod
-    def from_string(cls, text: str, name: str = "string") -> Town:
-        arrays, meta = build_town(text, f"<{name}>")
+    def from_string(cls, text: str, name: str = "string", use_cache: bool = False) -> Town:
+        """A Town from OpenDRIVE text (e.g. the OpenDRIVE pseudo-sensor's); ``use_cache`` as :meth:`from_file`."""
+        key = cache.content_key(text.encode()) if use_cache else None
+        hit = cache.load(key, _REQUIRED) if use_cache else None
+        if hit is None:
+            arrays, meta = build_town(text, f"<{name}>")
+            if use_cache:
+                cache.save(key, arrays, meta)
+        else:
+            arrays, meta = hit
         return cls(arrays, meta, "", name)
 
     @cached_property

@@ -5,7 +5,7 @@ Start with :class:`SensorRig` (leaderboard sensor dicts -> ``input_data``), :cla
 docs/sensors.md.
 """
 
-from mmfnsim.sensors.bev import BevConfig, bev_masks, render_bev
+from mmfnsim.sensors.bev import BevConfig, bev_masks, render_bev, render_bev_at
 from mmfnsim.sensors.camera import CameraConfig, CameraModel, CameraSensor
 from mmfnsim.sensors.gnss_imu import compass_from_yaw, gnss_reading, imu_reading, speedometer_reading
 from mmfnsim.sensors.ground import GroundTexture
@@ -58,6 +58,7 @@ __all__ = [
     "lighting",
     "radar_scan",
     "render_bev",
+    "render_bev_at",
     "sensor_pose",
     "sensor_rng",
     "speedometer_reading",

@@ -21,7 +21,7 @@ from mmfnsim.sensors.ground import dash_segments, offset_polyline
 from mmfnsim.sensors.scene import StaticScene, Surface
 from mmfnsim.world.snapshot import ActorKind, LightState, Snapshot
 
-__all__ = ["BEV_LAYERS", "BevConfig", "MMFN_PALETTE", "PRIVILEGED_PALETTE", "bev_masks", "render_bev"]
+__all__ = ["BEV_LAYERS", "BevConfig", "MMFN_PALETTE", "PRIVILEGED_PALETTE", "bev_masks", "render_bev", "render_bev_at"]
 
 BEV_LAYERS = ("road", "sidewalk", "markings", "centerlines", "vehicles", "walkers", "props",
               "light_red", "light_yellow", "light_green", "ego")
@@ -163,3 +163,19 @@ def render_bev(scene: StaticScene, snapshot: Snapshot, ego_row: int, config: Bev
     for name in layers:
         img[masks[name]] = cfg.palette[name]
     return img
+
+
+def render_bev_at(scene: StaticScene, position, yaw: float, extent, config: BevConfig | None = None) -> np.ndarray:
+    """:func:`render_bev` of an ego alone at ``position`` (x, y, z), ``yaw``, half ``extent`` (3,).
+
+    What a sensor-only agent can draw from the map and its own pose: with the MMFN palette (no
+    other actors) the picture equals :func:`render_bev` of the full snapshot bit for bit.
+    """
+    one = np.zeros((1, 3))
+    snap = Snapshot(frame=0, game_time=0.0, ids=np.zeros(1, np.int64), type_ids=("ego",),
+                    kinds=np.array([int(ActorKind.VEHICLE)], np.int8),
+                    position=np.asarray(position, float).reshape(1, 3), yaw=np.array([float(yaw)]),
+                    velocity=one, acceleration=one, angular_velocity=one,
+                    extent=np.asarray(extent, float).reshape(1, 3), light_ids=np.zeros(0, np.int64),
+                    light_states=np.zeros(0, np.int8), ego_id=0)
+    return render_bev(scene, snap, 0, config)

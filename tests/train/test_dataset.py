@@ -86,7 +86,7 @@ def test_labels_are_the_recorded_measurements(meadowvale, cpu_cache):
         assert np.allclose(batch["target_point"][j], target_point(m), atol=1e-5)
         assert (batch["speed"][j], batch["steer"][j], batch["throttle"][j], batch["brake"][j]) == (
             np.float32(m["speed"]), np.float32(m["steer"]), np.float32(m["throttle"]), np.float32(m["brake"]))
-        assert batch["command"][j] == m["command"]
+        assert batch["command"][j] == m["far_command"]
     # the labels are the next 4 frames' positions: 0.5 s apart, ahead of a moving ego
     moving = batch["speed"] > 1.0
     assert moving.sum() >= 3 and np.all(batch["waypoints"][moving, 0, 1] < 0)

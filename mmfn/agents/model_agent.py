@@ -1,0 +1,245 @@
+"""Leaderboard agents that drive a trained checkpoint (mmfn-spec 5, 2.2): one per model.
+
+``--agent-config`` is a checkpoint folder of ``mmfn-train``, or a JSON object (inline or a file)::
+
+    {"checkpoint": "CKPT_DIR",          # default: the checkpoint shipped with mmfn, where there is one
+     "device": "cpu" | "cuda" | "auto", # default cpu
+     "backend": "torch" | "onnx",       # onnx: CKPT_DIR/model.onnx through ONNX Runtime (mmfn-train --export-onnx)
+     "threads": 1}                      # intra-op threads per evaluation worker
+
+The run-time loop of spec 5: the first ``warmup`` steps output zero control (MMFN: 2, the second one
+completes the first 360 deg LiDAR sweep; TransFuser, AIM, CILRS: 1), then a prediction every step, or
+every second step after step 4 for TransFuser (its action repeat 2).  Waypoint models steer through the
+PID agent (:mod:`mmfn.agents.pid`), CILRS drives from its control outputs.  Every agent sees the 360 deg
+sweep it was trained on (TransFuser's agent fed half a sweep to a net trained on full ones).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from mmfn.agents.pid import AIM_GAINS, MMFN_GAINS, TF_GAINS, PIDGains, WaypointController, finish_control
+from mmfn.agents.sensing import RouteSensing
+from mmfn.preprocess import frame_inputs
+from mmfnsim.errors import AgentError, MmfnError
+from mmfnsim.leaderboard.agent import AutonomousAgent, Track
+from mmfnsim.sensors import MMFN_SENSORS
+from mmfnsim.world.control import VehicleControl
+
+__all__ = ["SHIPPED", "AgentConfig", "ModelAgent", "shipped_checkpoint"]
+
+#: checkpoints shipped inside the package, by model name
+SHIPPED = Path(__file__).resolve().parent.parent / "checkpoints"
+SENSOR_IDS = {"camera": ("rgb",), "lidar": ("lidar",), "radar": ("radar", "radar_rear"), "map": ()}
+ALWAYS = ("imu", "gps", "speed")           # the pose and the speed input of every model
+
+
+def shipped_checkpoint(model: str) -> Path | None:
+    path = SHIPPED / model
+    return path if (path / "config.json").is_file() else None
+
+
+@dataclass(frozen=True)
+class AgentConfig:
+    checkpoint: str
+    device: str = "cpu"
+    backend: str = "torch"
+    threads: int = 1
+
+    @classmethod
+    def load(cls, conf: str, model: str) -> AgentConfig:
+        text = (conf or "").strip()
+        data: dict = {}
+        if text.startswith("{"):
+            data = _json(text, "--agent-config")
+        elif text and Path(text).is_file():
+            data = _json(Path(text).read_text(), text)
+        elif text:
+            data = {"checkpoint": text}
+        unknown = sorted(set(data) - {"checkpoint", "device", "backend", "threads"})
+        if unknown:
+            raise AgentError(f"unknown agent config keys {unknown}", hint="known: checkpoint, device, backend, threads")
+        if "checkpoint" not in data:
+            shipped = shipped_checkpoint(model)
+            if shipped is None:
+                raise AgentError(f"no checkpoint for {model}",
+                                 hint="pass --agent-config CKPT_DIR (an mmfn-train folder)")
+            data["checkpoint"] = str(shipped)
+        cfg = cls(str(data["checkpoint"]), str(data.get("device", "cpu")), str(data.get("backend", "torch")),
+                  int(data.get("threads", 1)))
+        if cfg.device not in ("cpu", "cuda", "auto") or cfg.backend not in ("torch", "onnx") or cfg.threads < 1:
+            raise AgentError(f"bad agent config {cfg}", hint="device cpu|cuda|auto, backend torch|onnx, threads >= 1")
+        return cfg
+
+
+def _json(text: str, where: str) -> dict:
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise AgentError(f"agent config is not valid JSON: {err}", file=where) from None
+    if not isinstance(data, dict):
+        raise AgentError("agent config must be a JSON object", file=where)
+    return data
+
+
+class _TorchRunner:
+    """The checkpoint's network in PyTorch, batch 1, no gradients."""
+
+    def __init__(self, net, device: str):
+        import torch
+
+        self.torch, self.device = torch, device
+        self.net = net.to(device)
+
+    def __call__(self, inputs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        torch = self.torch
+        with torch.inference_mode():
+            batch = {k: torch.as_tensor(np.asarray(v)[None]).to(self.device) for k, v in inputs.items()}
+            return {k: v[0].float().cpu().numpy() for k, v in self.net(batch).items()}
+
+
+class _OnnxRunner:
+    def __init__(self, path: Path, threads: int):
+        from mmfn.train.export import OnnxModel
+
+        self.model = OnnxModel(path, threads=threads)
+
+    def __call__(self, inputs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        return {k: v[0] for k, v in self.model({k: np.asarray(v)[None] for k, v in inputs.items()}).items()}
+
+
+class ModelAgent(AutonomousAgent):
+    """A trained ``MODEL`` driving through the leaderboard API; subclasses set the class attributes."""
+
+    MODEL = ""
+    TRACK = Track.SENSORS
+    GAINS: PIDGains | None = MMFN_GAINS     # None: the model outputs controls (CILRS)
+    WARMUP = 1                              # steps of zero control at the start
+    ACTION_REPEAT = False                   # TransFuser: predict on even steps (and steps <= 4) only
+
+    def setup(self, path_to_conf_file: str) -> None:
+        from mmfn.train.checkpoint import load_model
+
+        self.track = self.TRACK
+        self.config = AgentConfig.load(path_to_conf_file, self.MODEL)
+        try:
+            net, ckpt = load_model(self.config.checkpoint, model=self.MODEL)
+        except MmfnError as err:
+            raise AgentError(f"{self.MODEL}: {err}") from None
+        from mmfn.preprocess.config import PreprocessConfig
+
+        self.preprocess = PreprocessConfig.from_dict(ckpt["preprocess"])
+        self.inputs = tuple(net.inputs)
+        self._runner = self._make_runner(net)
+        self.controller = WaypointController(self.GAINS) if self.GAINS is not None else None
+        self.sensing: RouteSensing | None = None
+        self.step = -1
+        self.last_control = VehicleControl()
+        self.debug_points: dict = {}
+        self.last_prediction: dict = {}
+
+    def _make_runner(self, net):
+        import torch
+
+        torch.set_num_threads(self.config.threads)
+        if self.config.backend == "onnx":
+            return _OnnxRunner(Path(self.config.checkpoint) / "model.onnx", self.config.threads)
+        device = self.config.device
+        if device == "auto":
+            device = "cuda" if torch.cuda.is_available() else "cpu"
+        if device == "cuda" and not torch.cuda.is_available():
+            raise AgentError("agent config device cuda, but torch sees no CUDA device")
+        return _TorchRunner(net, device)
+
+    def sensors(self) -> list[dict]:
+        from mmfn.models.inputs import sensors_of
+
+        used = sensors_of(self.inputs)
+        ids = {i for s in used for i in SENSOR_IDS.get(s, ())} | set(ALWAYS)
+        rig = [dict(s) for s in MMFN_SENSORS if s["id"] in ids]
+        if "map" in used:
+            rig.append({"type": "sensor.opendrive_map", "id": "opendrive", "reading_frequency": 1})
+        return rig
+
+    def set_global_plan(self, global_plan_gps, global_plan_world_coord) -> None:
+        super().set_global_plan(global_plan_gps, global_plan_world_coord)
+        from mmfn.models.inputs import sensors_of
+
+        self.sensing = RouteSensing(global_plan_gps, global_plan_world_coord, "map" in sensors_of(self.inputs))
+        if self.controller is not None:
+            self.controller.reset()
+        self.step = -1
+        self.last_control = VehicleControl()
+
+    def run_step(self, input_data, timestamp) -> VehicleControl:
+        self.step += 1
+        self.sensing.tick(input_data)
+        if self.step < self.WARMUP:
+            return VehicleControl()
+        if self.ACTION_REPEAT and self.step % 2 and self.step > 4:
+            return self.last_control
+        self.last_control = self.predict()
+        return self.last_control
+
+    def model_inputs(self) -> dict[str, np.ndarray]:
+        """This tick's network inputs: the frame of :class:`RouteSensing` through the training preprocessing."""
+        return frame_inputs(self.sensing.frame(self.inputs), self.preprocess, self.inputs)
+
+    def predict(self) -> VehicleControl:
+        inputs = self.model_inputs()
+        out = self._runner(inputs)
+        if not all(np.all(np.isfinite(v)) for v in out.values()):
+            raise AgentError(f"{self.MODEL} returned a non-finite output")
+        tp = self.sensing.target_point()
+        if self.controller is None:
+            steer, throttle, brake = float(np.clip(out["steer"], -1, 1)), float(np.clip(out["throttle"], 0, 1)), \
+                float(np.clip(out["brake"], 0, 1))
+            self.debug_points = {"target_point": _ewp_to_carla(tp[None])}
+        else:
+            wp = out["waypoints"]
+            steer, throttle, brake, _ = self.controller(wp, self.sensing.speed)
+            self.debug_points = {"waypoints": _ewp_to_carla(wp), "target_point": _ewp_to_carla(tp[None])}
+        steer, throttle, brake = finish_control(steer, throttle, float(brake))
+        if not all(math.isfinite(v) for v in (steer, throttle, brake)):
+            raise AgentError(f"{self.MODEL}: non-finite control")
+        self.last_prediction = {k: np.asarray(v).tolist() for k, v in out.items()}
+        return VehicleControl(steer=steer, throttle=throttle, brake=brake)
+
+    def destroy(self) -> None:
+        self.sensing = None
+
+
+def _ewp_to_carla(points) -> np.ndarray:
+    """E_wp (x right, y backward) -> the ego's CARLA frame (x forward, y right), for recordings."""
+    p = np.asarray(points, float).reshape(-1, 2)
+    return np.stack([-p[:, 1], p[:, 0]], 1)
+
+
+# -- the six agents -------------------------------------------------------------------------------
+class MMFNImageAgent(ModelAgent):
+    MODEL, TRACK, WARMUP = "mmfn-image", Track.MAP, 2
+
+
+class MMFNVectorNetAgent(ModelAgent):
+    MODEL, TRACK, WARMUP = "mmfn-vectornet", Track.MAP, 2
+
+
+class MMFNRadarAgent(ModelAgent):
+    MODEL, TRACK, WARMUP = "mmfn-radar", Track.MAP, 2
+
+
+class TransFuserAgent(ModelAgent):
+    MODEL, GAINS, ACTION_REPEAT = "transfuser", TF_GAINS, True
+
+
+class AIMAgent(ModelAgent):
+    MODEL, GAINS = "aim", AIM_GAINS
+
+
+class CILRSAgent(ModelAgent):
+    MODEL, GAINS = "cilrs", None
