@@ -130,22 +130,29 @@ def main() -> int:
     ap.add_argument("--amp", action="store_true")
     ap.add_argument("--runs", type=int, default=20)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--loader-only", action="store_true", help="only the loader (needs --data)")
     args = ap.parse_args()
     device = torch.device(args.device)
     rows = []
-    for preset in args.presets:
+    for preset in [] if args.loader_only else args.presets:
         for name in args.models:
-            rows.append(bench_model(name, preset, device, args.amp, args.runs))
+            rows.append({**bench_model(name, preset, device, args.amp, args.runs), "load_average": os.getloadavg()})
             print(json.dumps(rows[-1]), file=sys.stderr)
     loader = []
     if args.data.is_dir() and device.type == "cpu":
         torch.set_num_threads(2)
-        loader = [bench_loader(args.data, p, DEFAULT_BATCH[p]) for p in args.presets]
-    result = {"machine": f"{platform.machine()} {os.cpu_count()} cores", "device": str(device), "amp": args.amp,
-              "torch": torch.__version__, "load_average": os.getloadavg(), "models": rows, "loader": loader}
+        loader = [{**bench_loader(args.data, p, DEFAULT_BATCH[p]), "load_average": os.getloadavg()}
+                  for p in args.presets]
     out = ROOT / "benchmarks" / "results" / ("bench_models.json" if device.type == "cpu" else
                                              f"bench_models_{device.type}{'_amp' if args.amp else ''}.json")
-    out.write_text(json.dumps(result, indent=1) + "\n")
+    old = json.loads(out.read_text()) if out.is_file() else {}
+    measured = {(r["model"], r["preset"]) for r in rows}
+    kept = [{"load_average": old.get("load_average"), **r} for r in old.get("models", [])
+            if (r["model"], r["preset"]) not in measured]
+    kept_loader = [r for r in old.get("loader", []) if r["preset"] not in {r["preset"] for r in loader}]
+    result = {"machine": f"{platform.machine()} {os.cpu_count()} cores", "device": str(device), "amp": args.amp,
+              "torch": torch.__version__, "models": kept + rows, "loader": kept_loader + loader}
+    out.write_text(json.dumps(result, indent=1) + "\n")          # rows of earlier runs are kept
     if args.json:
         print(json.dumps(result, indent=1))
     else:
