@@ -17,6 +17,9 @@ Stages, each resumable (run the script again after a kill, or in a later session
    the experts' rows are the expert table's runs (benchmarks/results/expert_table/, same protocol).
 4. ``report``: docs/results/table2.md and .json from whatever cells are finished, beside the paper's.
 
+``--stage ship`` copies the MMFN-data MMFN-VectorNet checkpoint's weights, config, log and curves into
+``mmfn/checkpoints/mmfn-vectornet/``: the checkpoint ``mmfn-eval --agent mmfn-vectornet`` drives by default.
+
 Datasets and checkpoints stay outside the repository.
 """
 
@@ -305,9 +308,23 @@ def stage_report(experts: list[str], models: list[str], seeds: list[int]) -> Non
     print("\n".join(out[:40]))
 
 
+SHIP = ("model.safetensors", "config.json", "log.csv", "curves.png")
+
+
+def stage_ship(root: Path) -> None:
+    src, dst = root / "ckpt" / "mmfn" / "mmfn-vectornet", ROOT / "mmfn" / "checkpoints" / "mmfn-vectornet"
+    if not (RESULTS / "train_mmfn_mmfn-vectornet.json").is_file():
+        print("ship: MMFN-VectorNet on MMFN data is not trained yet (--stage train --experts mmfn)")
+        return
+    dst.mkdir(parents=True, exist_ok=True)
+    for name in SHIP:
+        write_atomic(dst / name, (src / name).read_bytes())
+    print(f"ship: {dst} ({sum((dst / n).stat().st_size for n in SHIP) / 1e6:.1f} MB)")
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--stage", choices=["collect", "train", "evaluate", "report", "all"], default="all")
+    ap.add_argument("--stage", choices=["collect", "train", "evaluate", "report", "ship", "all"], default="all")
     ap.add_argument("--experts", nargs="+", choices=EXPERTS, default=list(EXPERTS))
     ap.add_argument("--models", nargs="+", choices=MODEL_NAMES, default=list(MODEL_NAMES))
     ap.add_argument("--root", type=Path, default=Path.home() / ".cache" / "mmfn" / "table2")
@@ -320,6 +337,8 @@ def main() -> int:
         stage_train(args.root, args.experts, args.models, args.workers)
     if args.stage in ("evaluate", "all"):
         stage_evaluate(args.root, args.experts, args.models, args.seeds, args.workers)
+    if args.stage == "ship":
+        stage_ship(args.root)
     if args.stage in ("report", "all"):
         stage_report(args.experts, args.models, args.seeds)
     return 0
