@@ -158,3 +158,18 @@ def test_missing_shipped_checkpoint_names_the_fix(monkeypatch, tmp_path):
     monkeypatch.setattr(ma, "SHIPPED", tmp_path)
     with pytest.raises(AgentError, match="--agent-config CKPT_DIR"):
         AgentConfig.load("", "aim")
+
+
+def test_the_shipped_checkpoint_loads_and_is_small():
+    from mmfn.agents.model_agent import shipped_checkpoint
+    from mmfn.train.checkpoint import load_model
+
+    path = shipped_checkpoint("mmfn-vectornet")
+    assert path is not None, "mmfn/checkpoints/mmfn-vectornet is missing (python benchmarks/table2.py --stage ship)"
+    files = sorted(p.name for p in path.iterdir())
+    assert "model.safetensors" in files and not [f for f in files if f.endswith((".pt", ".pth", ".pkl", ".bin"))]
+    assert sum(p.stat().st_size for p in path.iterdir()) <= 25e6
+    net, config = load_model(path, model="mmfn-vectornet", preset="cpu")
+    assert config["dataset"] and config["epoch"] >= 1
+    agent = load_agent_class("mmfn-vectornet", builtin_agents())("")          # the default config: shipped
+    assert agent.config.checkpoint == str(path) and agent.TRACK == Track.MAP
