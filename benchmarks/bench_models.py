@@ -105,19 +105,25 @@ def bench_model(name: str, preset: str, device: torch.device, amp: bool, runs: i
     return row
 
 
-def bench_loader(data: Path, preset: str, batch: int, batches: int = 60) -> dict:
+def bench_loader(data: Path, preset: str, batch: int, model: str, batches: int = 60) -> dict:
+    """Samples/s of random training batches of ``model``'s inputs and labels (page cache warmed once)."""
+    from mmfn.models import build_model
     from mmfn.train.dataset import load_datasets
     from mmfn.train.loop import epoch_batches
 
+    with torch.device("meta"):
+        names = tuple(build_model(model, preset).inputs)
     t = time.perf_counter()
-    train_ds, _ = load_datasets([data], preprocess_config("mmfn-radar", preset), progress=True)
+    train_ds, _ = load_datasets([data], preprocess_config(model, preset), names=names, progress=True)
     prepared = time.perf_counter() - t
     order = epoch_batches(len(train_ds), batch, seed=42, epoch=1)[:batches]
+    for b in order:                                   # warm the page cache, as every epoch after the first
+        train_ds.get_batch(b)
     t = time.perf_counter()
     for b in order:
         train_ds.get_batch(b)
     seconds = time.perf_counter() - t
-    return {"preset": preset, "samples": len(train_ds), "cache_open_or_build_s": round(prepared, 1),
+    return {"model": model, "preset": preset, "samples": len(train_ds), "cache_open_or_build_s": round(prepared, 1),
             "loader_samples_per_s": round(sum(len(b) for b in order) / seconds, 1)}
 
 
@@ -141,15 +147,16 @@ def main() -> int:
     loader = []
     if args.data.is_dir() and device.type == "cpu":
         torch.set_num_threads(2)
-        loader = [{**bench_loader(args.data, p, DEFAULT_BATCH[p]), "load_average": os.getloadavg()}
-                  for p in args.presets]
+        loader = [{**bench_loader(args.data, p, DEFAULT_BATCH[p], m), "load_average": os.getloadavg()}
+                  for p in args.presets for m in args.models]
     out = ROOT / "benchmarks" / "results" / ("bench_models.json" if device.type == "cpu" else
                                              f"bench_models_{device.type}{'_amp' if args.amp else ''}.json")
     old = json.loads(out.read_text()) if out.is_file() else {}
     measured = {(r["model"], r["preset"]) for r in rows}
     kept = [{"load_average": old.get("load_average"), **r} for r in old.get("models", [])
             if (r["model"], r["preset"]) not in measured]
-    kept_loader = [r for r in old.get("loader", []) if r["preset"] not in {r["preset"] for r in loader}]
+    kept_loader = [r for r in old.get("loader", []) if "model" in r
+                   and (r["model"], r["preset"]) not in {(x["model"], x["preset"]) for x in loader}]
     result = {"machine": f"{platform.machine()} {os.cpu_count()} cores", "device": str(device), "amp": args.amp,
               "torch": torch.__version__, "models": kept + rows, "loader": kept_loader + loader}
     out.write_text(json.dumps(result, indent=1) + "\n")          # rows of earlier runs are kept
@@ -161,7 +168,7 @@ def main() -> int:
             print(f"{r['model']:<15} {r['preset']:<6} {r['params']:>12,} {r.get('forward_ms', '-'):>8} "
                   f"{r.get('onnx_ms', '-'):>8} {r['train_samples_per_s']:>8}")
         for r in loader:
-            print(f"loader {r['preset']}: {r['loader_samples_per_s']} samples/s over {r['samples']} samples")
+            print(f"loader {r['model']} {r['preset']}: {r['loader_samples_per_s']} samples/s ({r['samples']} samples)")
     print(f"results: {out}")
     return 0
 

@@ -60,6 +60,7 @@ RESULTS = ROOT / "benchmarks" / "results" / "table2"
 EVAL = RESULTS / "eval"
 NEAT12 = ROOT / "routes" / "neat12.xml"
 REPORT = ROOT / "docs" / "results" / "table2.md"
+NOTES = ROOT / "docs" / "results" / "table2_notes.md"      # hand-written traces, inserted into the report
 LABELS = {"cilrs": "CILRS", "aim": "AIM", "transfuser": "TransFuser", "mmfn-radar": "MMFN (Radar)",
           "mmfn-image": "MMFN (Image)", "mmfn-vectornet": "MMFN (VectorNet)"}
 #: the paper's Table II (CARLA 0.9.10, 207k frames per expert, paper preset): (DS, RC, Infra/km) mean, std
@@ -289,6 +290,8 @@ def stage_report(experts: list[str], models: list[str], seeds: list[int]) -> Non
     out += ["## What the learned agents still do wrong", "",
             "Infractions by kind (and the actor involved) over all finished seeds, and the routes that did not "
             "complete, with the failure reason the evaluator recorded.", ""]
+    if NOTES.is_file():
+        out += [NOTES.read_text().strip(), ""]
     for key, c in cells.items():
         expert, name = key.split("|")
         if c is None or name == "expert":
