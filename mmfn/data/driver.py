@@ -24,6 +24,7 @@ from mmfnsim.leaderboard.evaluator import load_scenarios
 from mmfnsim.leaderboard.route_file import parse_routes
 from mmfnsim.leaderboard.route_runner import RouteRun
 from mmfnsim.map.town import resolve_town_path
+from mmfnsim.parallel import fork_pool
 
 __all__ = ["CollectConfig", "collect", "plan_jobs", "route_files"]
 
@@ -79,13 +80,10 @@ _QUEUE = None
 
 
 def _init_worker(q) -> None:
-    """Worker set-up: the progress queue, one OpenCV thread, Ctrl-C left to the parent (it terminates the pool)."""
+    """Worker set-up: the progress queue, Ctrl-C left to the parent (it terminates the pool)."""
     global _QUEUE
     _QUEUE = q
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    import cv2
-
-    cv2.setNumThreads(1)
 
 
 def _pool_job(args):
@@ -158,7 +156,7 @@ def collect(cfg: CollectConfig, echo: Callable[[str], None] = print, show_progre
 def _run_pool(cfg: CollectConfig, todo: list[RouteJob], out: Path, bars, finished) -> None:
     ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
     q = ctx.Queue()
-    with ctx.Pool(min(cfg.workers, len(todo)), initializer=_init_worker, initargs=(q,)) as pool:
+    with fork_pool(min(cfg.workers, len(todo)), _init_worker, (q,)) as pool:
         pending = {job.key: pool.apply_async(_pool_job, ((job, str(out), cfg.settings),)) for job in todo}
         while pending:
             try:

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import multiprocessing
 import os
 import shutil
 import time
@@ -37,6 +36,7 @@ from mmfn.data.labels import PRED_LEN, waypoint_labels
 from mmfn.preprocess.config import PREPROCESS_VERSION, PreprocessConfig
 from mmfn.preprocess.sample import frame_inputs, input_spec
 from mmfnsim.errors import DatasetError
+from mmfnsim.parallel import fork_pool
 
 __all__ = ["CACHED_INPUTS", "CACHE_DIR", "CACHE_FORMAT", "LABELS", "DatasetFolder", "Route", "SampleCache",
            "cache_key", "get_cache", "open_dataset", "sample_frames"]
@@ -250,11 +250,7 @@ def _open_rows(out: Path, specs: dict, mode: str, n: int | None = None) -> dict[
     return {k: np.load(out / f"{k}.npy", mmap_mode=mode) for k in specs}
 
 
-def _init_worker(out: Path, cfg_dict: dict, pool: bool = True) -> None:
-    if pool:
-        import cv2
-
-        cv2.setNumThreads(1)
+def _init_worker(out: Path, cfg_dict: dict) -> None:
     cfg = PreprocessConfig.from_dict(cfg_dict)
     _WORKER.update(cfg=cfg, arrays=_open_rows(out, _specs(cfg), "r+"))
 
@@ -357,12 +353,12 @@ def _run(tasks: list, out: Path, cfg: PreprocessConfig, workers: int, progress: 
     results = []
     with tqdm(total=len(tasks), unit="frame", desc=desc, disable=not progress, dynamic_ncols=True) as bar:
         if workers > 1 and len(tasks) > 1:
-            with multiprocessing.get_context("fork").Pool(workers, _init_worker, (out, cfg.to_dict())) as pool:
+            with fork_pool(workers, _init_worker, (out, cfg.to_dict())) as pool:
                 for res in pool.imap_unordered(_frame_task, tasks, chunksize=4):
                     results.append(res)
                     bar.update()
         else:
-            _init_worker(out, cfg.to_dict(), pool=False)
+            _init_worker(out, cfg.to_dict())
             try:
                 for t in tasks:
                     results.append(_frame_task(t))

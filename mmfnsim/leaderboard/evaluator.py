@@ -8,7 +8,6 @@ the end.  With ``workers > 1`` routes run in parallel processes; every route's W
 
 from __future__ import annotations
 
-import multiprocessing as mp
 import sys
 import time
 import traceback
@@ -25,6 +24,7 @@ from mmfnsim.leaderboard.scenario_file import ScenarioEvent, parse_scenarios
 from mmfnsim.leaderboard.statistics import DEFAULT_PER_KM, RouteRecord, build_record, route_status
 from mmfnsim.map import Town
 from mmfnsim.map.town import resolve_town_path
+from mmfnsim.parallel import fork_pool
 
 
 @dataclass(frozen=True)
@@ -148,8 +148,7 @@ def evaluate(cfg: EvalConfig, echo: Callable[[str], None] = print, show_progress
             bar.start_route(run)
             store(run, run_one(run, cfg.agent, cfg.builtins, log_path, bar.route_progress))
     else:
-        ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-        with ctx.Pool(min(cfg.workers, len(todo))) as pool:
+        with fork_pool(min(cfg.workers, len(todo))) as pool:
             jobs = [(run, cfg.agent, cfg.builtins, log_path) for run in todo]
             for run, out in zip(todo, pool.imap(_pool_job, jobs)):
                 store(run, out)

@@ -18,7 +18,7 @@ def _frame(theta=0.0) -> dict:
             "maps": rng.integers(0, 256, (256, 256, 3), dtype=np.uint8),
             "vectormap": rng.normal(size=(12, 10, 5)).astype(np.float32),
             "measurements": {"x": 10.0, "y": 20.0, "theta": theta, "speed": 3.5, "x_command": 15.0,
-                             "y_command": 20.0, "command": 4}}
+                             "y_command": 20.0, "command": 1, "far_command": 4}}
 
 
 @pytest.mark.parametrize("cfg", [PAPER, CPU], ids=["paper", "cpu"])
