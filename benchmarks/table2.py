@@ -37,7 +37,7 @@ sys.path.insert(0, str(ROOT))
 
 from expert_table import infraction_actor, mean_std, run_expert, town_stats  # noqa: E402
 
-from mmfn.cli import builtin_agents, default_scenarios  # noqa: E402
+from mmfn.cli import agent_track, builtin_agents, default_scenarios  # noqa: E402
 from mmfn.data.collector import CollectSettings  # noqa: E402
 from mmfn.data.dataset_index import read_index  # noqa: E402
 from mmfn.data.driver import CollectConfig, collect  # noqa: E402
@@ -162,7 +162,7 @@ def evaluate_cell(expert: str, model: str, seed: int, ckpt: Path, workers: int) 
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
     builtins = builtin_agents()
-    track = Track.MAP if model.startswith("mmfn-") else Track.SENSORS
+    track = Track(agent_track(model, builtins))
     cfg = EvalConfig(routes=str(NEAT12), agent=model, checkpoint=str(out), builtins=builtins,
                      scenarios=default_scenarios(str(NEAT12)), workers=workers, resume=out.exists(),
                      options=RunOptions(track=track, seed=seed, agent_config=str(ckpt)))

@@ -25,6 +25,7 @@ import numpy as np
 
 from mmfn.agents.pid import AIM_GAINS, MMFN_GAINS, TF_GAINS, PIDGains, WaypointController, finish_control
 from mmfn.agents.sensing import RouteSensing
+from mmfn.models.inputs import sensors_of
 from mmfn.preprocess import frame_inputs
 from mmfnsim.errors import AgentError, MmfnError
 from mmfnsim.leaderboard.agent import AutonomousAgent, Track
@@ -135,6 +136,7 @@ class ModelAgent(AutonomousAgent):
 
         self.preprocess = PreprocessConfig.from_dict(ckpt["preprocess"])
         self.inputs = tuple(net.inputs)
+        self.used_sensors = sensors_of(self.inputs)
         self._runner = self._make_runner(net)
         self.controller = WaypointController(self.GAINS) if self.GAINS is not None else None
         self.sensing: RouteSensing | None = None
@@ -157,9 +159,7 @@ class ModelAgent(AutonomousAgent):
         return _TorchRunner(net, device)
 
     def sensors(self) -> list[dict]:
-        from mmfn.models.inputs import sensors_of
-
-        used = sensors_of(self.inputs)
+        used = self.used_sensors
         ids = {i for s in used for i in SENSOR_IDS.get(s, ())} | set(ALWAYS)
         rig = [dict(s) for s in MMFN_SENSORS if s["id"] in ids]
         if "map" in used:
@@ -168,9 +168,7 @@ class ModelAgent(AutonomousAgent):
 
     def set_global_plan(self, global_plan_gps, global_plan_world_coord) -> None:
         super().set_global_plan(global_plan_gps, global_plan_world_coord)
-        from mmfn.models.inputs import sensors_of
-
-        self.sensing = RouteSensing(global_plan_gps, global_plan_world_coord, "map" in sensors_of(self.inputs))
+        self.sensing = RouteSensing(global_plan_gps, global_plan_world_coord, "map" in self.used_sensors)
         if self.controller is not None:
             self.controller.reset()
         self.step = -1
