@@ -63,12 +63,15 @@ def run_learned(args, out: Path) -> None:
     game = sum(r.meta["duration_game"] for r in records)
     base = json.loads((ROOT / "benchmarks" / "results" / "bench_eval.json").read_text())
     ratio = (wall / game) / (base["mmfn_rig_s"] / base["game_s"])
-    result = {"agent": args.learned, "agent_config": args.agent_config or "shipped", "routes": args.routes,
+    backend = json.loads(Path(args.agent_config).read_text()).get("backend", "torch") \
+        if args.agent_config.endswith(".json") else "torch"
+    result = {"agent": args.learned, "agent_config": args.agent_config or "shipped", "backend": backend,
+              "routes": args.routes,
               "workers": args.workers, "wall_s": round(wall, 2), "game_s": round(game, 2),
               "wall_per_game_s": round(wall / game, 4), "route_follower_rig_wall_per_game_s":
               round(base["mmfn_rig_s"] / base["game_s"], 4), "ratio_to_route_follower_rig": round(ratio, 3),
               "load_average": os.getloadavg(), "statuses": [r.status for r in records]}
-    (ROOT / "benchmarks" / "results" / f"bench_eval_{args.learned}.json").write_text(json.dumps(result, indent=2))
+    (ROOT / "benchmarks" / "results" / f"bench_eval_{args.learned}{'' if backend == 'torch' else '_' + backend}.json").write_text(json.dumps(result, indent=2))
     print(json.dumps(result) if args.json else
           f"{args.learned}: {wall:.0f} s wall for {game:.0f} s of game time ({game / wall:.1f}x real time), "
           f"{ratio:.2f}x the route follower's wall time per game second with the rig")

@@ -17,6 +17,9 @@ Stages, each resumable (run the script again after a kill, or in a later session
    the experts' rows are the expert table's runs (benchmarks/results/expert_table/, same protocol).
 4. ``report``: docs/results/table2.md and .json from whatever cells are finished, beside the paper's.
 
+``--stage carla`` evaluates the shipped checkpoint on NEAT's routes on the CARLA towns (``../shared/carla``,
+the expert table's route ids 0-11, same seeds): benchmarks/results/table2/eval/carla_*.json.
+
 ``--stage ship`` copies the MMFN-data MMFN-VectorNet checkpoint's weights, config, log and curves into
 ``mmfn/checkpoints/mmfn-vectornet/``: the checkpoint ``mmfn-eval --agent mmfn-vectornet`` drives by default.
 
@@ -155,20 +158,22 @@ def _finished(path: Path) -> bool:
     return len(ck.records) == (ck.progress or [0, -1])[1]
 
 
-def evaluate_cell(expert: str, model: str, seed: int, ckpt: Path, workers: int) -> Path:
-    """``mmfn-eval --routes routes/neat12.xml --agent MODEL --agent-config CKPT --seed S`` into :func:`eval_path`."""
-    out = eval_path(expert, model, seed)
+def evaluate_cell(expert: str, model: str, seed: int, ckpt: Path, workers: int, out: Path | None = None,
+                  routes: Path = NEAT12, maps: Path | None = None, route_ids: tuple[str, ...] = ()) -> Path:
+    """``mmfn-eval --routes ROUTES --agent MODEL --agent-config CKPT --seed S`` into ``out`` (:func:`eval_path`)."""
+    out = out or eval_path(expert, model, seed)
     if _finished(out):
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
     builtins = builtin_agents()
     track = Track(agent_track(model, builtins))
-    cfg = EvalConfig(routes=str(NEAT12), agent=model, checkpoint=str(out), builtins=builtins,
-                     scenarios=default_scenarios(str(NEAT12)), workers=workers, resume=out.exists(),
+    cfg = EvalConfig(routes=str(routes), agent=model, checkpoint=str(out), builtins=builtins,
+                     scenarios=default_scenarios(str(routes)), maps_dir=str(maps) if maps else None,
+                     workers=workers, resume=out.exists(), route_ids=route_ids,
                      options=RunOptions(track=track, seed=seed, agent_config=str(ckpt)))
     t = time.perf_counter()
     evaluate(cfg, show_progress=True)
-    print(f"evaluate {model} ({expert} data) seed {seed}: {time.perf_counter() - t:.0f} s")
+    print(f"evaluate {model} ({expert} data) on {routes.name} seed {seed}: {time.perf_counter() - t:.0f} s")
     return out
 
 
@@ -183,6 +188,31 @@ def stage_evaluate(root: Path, experts: list[str], models: list[str], seeds: lis
                 continue
             for seed in seeds:
                 evaluate_cell(expert, name, seed, ckpt, workers)
+
+
+CARLA = ROOT.parent / "shared" / "carla"
+CARLA_ROUTES, CARLA_MAPS = CARLA / "routes" / "neat_eval_routes.xml", CARLA / "maps"
+CARLA_IDS = tuple(str(i) for i in range(12))     # the routes the expert table sets up (expert_table_carla.md)
+SHIPPED = ROOT / "mmfn" / "checkpoints" / "mmfn-vectornet"
+
+
+def carla_path(seed: int) -> Path:
+    return EVAL / f"carla_neat_shipped-mmfn-vectornet_seed{seed}.json"
+
+
+def carla_expert_path(expert: str, seed: int) -> Path:
+    tag = f"neat_eval_routes_{'-'.join(CARLA_IDS)}"
+    return ROOT / "benchmarks" / "results" / "expert_table" / f"{tag}_expert-{expert}_seed{seed}.json"
+
+
+def stage_carla(seeds: list[int], workers: int) -> None:
+    """The shipped checkpoint on NEAT's routes on the CARLA towns (skipped when ../shared/carla is absent)."""
+    if not CARLA_ROUTES.is_file():
+        print(f"carla: {CARLA_ROUTES} not found, skipped")
+        return
+    for seed in seeds:
+        evaluate_cell("mmfn", "mmfn-vectornet", seed, SHIPPED, workers, out=carla_path(seed), routes=CARLA_ROUTES,
+                      maps=CARLA_MAPS, route_ids=CARLA_IDS)
 
 
 def expert_path(expert: str, seed: int) -> Path:
@@ -327,7 +357,7 @@ def stage_ship(root: Path) -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--stage", choices=["collect", "train", "evaluate", "report", "ship", "all"], default="all")
+    ap.add_argument("--stage", choices=["collect", "train", "evaluate", "carla", "report", "ship", "all"], default="all")
     ap.add_argument("--experts", nargs="+", choices=EXPERTS, default=list(EXPERTS))
     ap.add_argument("--models", nargs="+", choices=MODEL_NAMES, default=list(MODEL_NAMES))
     ap.add_argument("--root", type=Path, default=Path.home() / ".cache" / "mmfn" / "table2")
@@ -340,6 +370,8 @@ def main() -> int:
         stage_train(args.root, args.experts, args.models, args.workers)
     if args.stage in ("evaluate", "all"):
         stage_evaluate(args.root, args.experts, args.models, args.seeds, args.workers)
+    if args.stage in ("carla", "all"):
+        stage_carla(args.seeds, args.workers)
     if args.stage == "ship":
         stage_ship(args.root)
     if args.stage in ("report", "all"):
