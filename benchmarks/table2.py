@@ -317,6 +317,7 @@ def stage_report(experts: list[str], models: list[str], seeds: list[int]) -> Non
             else:
                 out.append(f"| {LABELS[name]} | – | – | – | {pd:+.2f} |")
         out.append("")
+    out += carla_section(seeds)
     out += ["## What the learned agents still do wrong", "",
             "Infractions by kind (and the actor involved) over all finished seeds, and the routes that did not "
             "complete, with the failure reason the evaluator recorded.", ""]
@@ -341,6 +342,41 @@ def stage_report(experts: list[str], models: list[str], seeds: list[int]) -> Non
     print("\n".join(out[:40]))
 
 
+def carla_section(seeds: list[int]) -> list[str]:
+    """Per town DS / RC / Infra/km of the shipped checkpoint beside the experts on NEAT's CARLA-town routes."""
+    runs = {"shipped MMFN-VectorNet": [carla_path(s) for s in seeds],
+            **{f"expert-{e}": [carla_expert_path(e, s) for s in seeds] for e in EXPERTS}}
+    per: dict[tuple[str, str], dict[str, list[float]]] = {}
+    towns: list[str] = []
+    for who, paths in runs.items():
+        for path in (p for p in paths if _finished(p)):
+            records = read_checkpoint(path).records
+            groups: dict[str, list] = {}
+            for r in records:
+                groups.setdefault(r.meta.get("town", "?"), []).append(r)
+            for town, recs in [*groups.items(), ("overall", records)]:
+                towns += [] if town in towns else [town]
+                for k, v in town_stats(recs).items():
+                    per.setdefault((who, town), {}).setdefault(k, []).append(v)
+    if not any(who == "shipped MMFN-VectorNet" for who, _ in per):
+        return []
+    towns = [t for t in towns if t != "overall"] + ["overall"]
+    out = ["## The shipped checkpoint on NEAT's routes on the CARLA towns", "",
+           f"`{CARLA_ROUTES.name}` with `--maps {CARLA_MAPS.name}`, route ids {CARLA_IDS[0]}-{CARLA_IDS[-1]} "
+           "(the routes the expert table sets up), traffic, all scenarios; DS / RC / Infra/km per town, "
+           "mean ± std over the seeds run "
+           f"({', '.join(str(len([p for p in ps if _finished(p)])) for ps in runs.values())} seeds: "
+           f"{', '.join(runs)}).", "",
+           "| town | " + " | ".join(f"DS {w}" for w in runs) + " | " + " | ".join(f"RC {w}" for w in runs)
+           + " | Infra/km shipped |", "|---|" + "---|" * (2 * len(runs) + 1)]
+    for town in towns:
+        cells = [per.get((w, town)) for w in runs]
+        out.append(f"| {town} | " + " | ".join(mean_std(c["ds"]) if c else "–" for c in cells) + " | "
+                   + " | ".join(mean_std(c["rc"]) if c else "–" for c in cells) + " | "
+                   + (mean_std(cells[0]["infra_km"], 2) if cells[0] else "–") + " |")
+    return out + [""]
+
+
 SHIP = ("model.safetensors", "config.json", "log.csv", "curves.png")
 
 
@@ -357,7 +393,8 @@ def stage_ship(root: Path) -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--stage", choices=["collect", "train", "evaluate", "carla", "report", "ship", "all"], default="all")
+    ap.add_argument("--stage", default="all",
+                    choices=["collect", "train", "evaluate", "carla", "report", "ship", "all"])
     ap.add_argument("--experts", nargs="+", choices=EXPERTS, default=list(EXPERTS))
     ap.add_argument("--models", nargs="+", choices=MODEL_NAMES, default=list(MODEL_NAMES))
     ap.add_argument("--root", type=Path, default=Path.home() / ".cache" / "mmfn" / "table2")
