@@ -39,6 +39,34 @@ def agent_track(agent: str, builtins: dict[str, str]) -> str:
     return str(getattr(track, "value", track))
 
 
+def backend_options(command):
+    """``--backend``, ``--ray-address`` and ``--gpus-per-worker`` (mmfn-eval and mmfn-collect)."""
+    for option in reversed((
+        click.option("--backend", type=click.Choice(["local", "ray"]), default="local", show_default=True,
+                     help="local: this machine (--workers processes); ray: one Ray task per route."),
+        click.option("--ray-address", default=None,
+                     help="With --backend ray: 'auto' or HOST:PORT of a running cluster (default: start one here)."),
+        click.option("--gpus-per-worker", default=0.0, show_default=True, type=click.FloatRange(0.0),
+                     help="With --backend ray: the GPU fraction every task reserves (learned agents)."))):
+        command = option(command)
+    return command
+
+
+def make_backend(backend: str, ray_address: str | None, gpus_per_worker: float):
+    """The :class:`mmfnsim.backend.Backend` of the options, checked (Ray installed) before anything runs."""
+    from mmfnsim.backend import Backend
+
+    chosen = Backend(backend, ray_address, gpus_per_worker)
+    chosen.check()
+    return chosen
+
+
+def interrupted(what: str) -> None:
+    """Ctrl-C or SIGTERM: one line, exit 130."""
+    click.echo(f"\ninterrupted: finished routes are kept; continue with --resume ({what})", err=True)
+    sys.exit(130)
+
+
 def default_scenarios(routes: str) -> str | None:
     """The shipped scenario files: ``scenarios/`` beside the routes' folder, or in the working directory."""
     for candidate in (Path(routes).resolve().parent.parent / "scenarios", Path("scenarios")):
@@ -64,7 +92,8 @@ def default_scenarios(routes: str) -> str | None:
 @click.option("--record", "record_dir", default=None, help="Write one rerun .rrd per route into this folder.")
 @click.option("--repetitions", default=1, show_default=True, type=click.IntRange(1))
 @click.option("--seed", default=0, show_default=True, type=int)
-@click.option("--workers", default=1, show_default=True, type=click.IntRange(1))
+@click.option("--workers", default=1, show_default=True, type=click.IntRange(1),
+              help="Processes (local) or Ray tasks in flight (ray).")
 @click.option("--resume", is_flag=True, help="Continue a killed run without rerunning finished routes.")
 @click.option("--traffic/--no-traffic", default=True, show_default=True, help="Background traffic.")
 @click.option("--per-km", default="total", show_default=True,
@@ -72,15 +101,19 @@ def default_scenarios(routes: str) -> str | None:
 @click.option("--route-id", "route_ids", multiple=True, help="Only these route ids (repeatable).")
 @click.option("--control-loss-noise", is_flag=True, help="Apply Scenario1's steering/throttle noise (off in LB1).")
 @click.option("--quiet", is_flag=True, help="No progress bars.")
+@backend_options
 def eval_main(routes, agent, agent_config, scenarios, scenario_choice, maps_dir, track, checkpoint, record_dir,
-              repetitions, seed, workers, resume, traffic, per_km, route_ids, control_loss_noise, quiet) -> None:
+              repetitions, seed, workers, resume, traffic, per_km, route_ids, control_loss_noise, quiet,
+              backend, ray_address, gpus_per_worker) -> None:
     """Evaluate an agent on leaderboard routes exactly as CARLA leaderboard 1.0 scores it."""
+    from mmfnsim.backend import interrupt_on_sigterm
     from mmfnsim.leaderboard.agent import Track
     from mmfnsim.leaderboard.cli import print_report
     from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate
     from mmfnsim.leaderboard.route_runner import RunOptions
 
     try:
+        chosen = make_backend(backend, ray_address, gpus_per_worker)
         if scenarios is None:
             scenarios = default_scenarios(routes)
         elif scenarios.lower() == "none":
@@ -94,12 +127,16 @@ def eval_main(routes, agent, agent_config, scenarios, scenario_choice, maps_dir,
                              record_dir=record_dir)
         cfg = EvalConfig(routes=routes, agent=agent, checkpoint=checkpoint, builtins=builtins,
                          scenarios=scenarios, maps_dir=maps_dir, repetitions=repetitions, workers=workers,
-                         resume=resume, per_km=per_km, route_ids=tuple(route_ids), options=options)
-        evaluate(cfg, show_progress=not quiet)
+                         resume=resume, per_km=per_km, route_ids=tuple(route_ids), options=options,
+                         backend=chosen)
+        with interrupt_on_sigterm():
+            evaluate(cfg, show_progress=not quiet)
         print_report([Path(checkpoint)], per_km)
         click.echo(f"results: {checkpoint} (and {Path(checkpoint).with_suffix('.csv')})")
     except MmfnError as err:
         _fail(err)
+    except KeyboardInterrupt:
+        interrupted(f"--checkpoint {checkpoint}")
 
 
 if __name__ == "__main__":

@@ -2,8 +2,11 @@
 
 ``evaluate(EvalConfig)`` runs every (route, repetition) in index order ``route_position *
 repetitions + rep``, writes the checkpoint atomically after every route and the global record at
-the end.  With ``workers > 1`` routes run in parallel processes; every route's World is seeded from
-(seed, route id, repetition) only, so the records are the same as with one worker.
+the end.  With ``workers > 1`` routes run in parallel processes, with ``backend`` Ray one Ray task per
+(route, repetition) (:mod:`mmfnsim.backend`); this process alone writes the results.  Every route's
+World is seeded from (seed, route id, repetition) only, so the records are the same as with one local
+worker.  A Ray task cancelled for overrunning its route's timeout, or whose worker died too often, is
+recorded as a failed route (``Simulation crashed``) with the reason in ``meta.failure``.
 """
 
 from __future__ import annotations
@@ -15,16 +18,17 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from mmfnsim.backend import Backend, Task, TaskFailure, run_tasks
 from mmfnsim.errors import AgentError, MmfnError, ScenarioError
 from mmfnsim.leaderboard.agent import load_agent_class
+from mmfnsim.leaderboard.criteria.timeout import INITIAL_SECONDS_DELAY, SECONDS_GIVEN_PER_METERS
 from mmfnsim.leaderboard.results import ResultsFile
-from mmfnsim.leaderboard.route_file import parse_routes, route_length
+from mmfnsim.leaderboard.route_file import RouteConfig, parse_routes, route_length
 from mmfnsim.leaderboard.route_runner import CRASH_SENSORS, CRASH_SIMULATION, RouteRun, RunOptions
 from mmfnsim.leaderboard.scenario_file import ScenarioEvent, parse_scenarios
 from mmfnsim.leaderboard.statistics import DEFAULT_PER_KM, RouteRecord, build_record, route_status
 from mmfnsim.map import Town
 from mmfnsim.map.town import resolve_town_path
-from mmfnsim.parallel import fork_pool
 
 
 @dataclass(frozen=True)
@@ -41,6 +45,7 @@ class EvalConfig:
     per_km: str = DEFAULT_PER_KM
     route_ids: tuple[str, ...] = ()       # a subset of route ids (empty = all)
     options: RunOptions = field(default_factory=RunOptions)
+    backend: Backend = field(default_factory=Backend)
 
 
 def load_scenarios(path: str | None) -> dict[str, list[ScenarioEvent]]:
@@ -109,13 +114,20 @@ def run_one(run: RouteRun, agent: str, builtins: dict[str, str], log_path: str |
     return _failed_record(run, CRASH_SIMULATION, time.perf_counter() - t0, lines[-1]), [], lines
 
 
-def _pool_job(args):
-    run, agent, builtins, log_path = args
-    return run_one(run, agent, builtins, log_path)
+def route_timeout_s(route: RouteConfig) -> float:
+    """The route's timeout as a backend deadline: LB1's 0.8 s/m + 5 s of the keypoints' length (a lower
+    bound of the dense length that the timeout criterion uses)."""
+    return SECONDS_GIVEN_PER_METERS * route_length(route.keypoints) + INITIAL_SECONDS_DELAY
+
+
+def _task(payload, progress):
+    run, agent, builtins, log_path = payload
+    return run_one(run, agent, builtins, log_path, progress)
 
 
 def evaluate(cfg: EvalConfig, echo: Callable[[str], None] = print, show_progress: bool = True) -> dict:
     """Run the evaluation; returns the global summary (``compute_global``'s dict)."""
+    cfg.backend.check()
     runs = plan_runs(cfg)
     if not runs:
         raise MmfnError("the route file has no routes", file=cfg.routes)
@@ -129,8 +141,12 @@ def evaluate(cfg: EvalConfig, echo: Callable[[str], None] = print, show_progress
     sensors: list[str] | None = results._data.get("sensors") or None
     bar = _Progress(len(runs), len(done), show_progress)
 
-    def store(run: RouteRun, out) -> None:
+    def store(task: Task, out) -> None:
         nonlocal sensors
+        run = task.payload[0]
+        if isinstance(out, TaskFailure):
+            line = f"route {run.route.id}: {out.reason}"
+            out = _failed_record(run, CRASH_SIMULATION, 0.0, line), [], [line]
         record, icons, lines = out
         for line in lines:
             bar.write(line)
@@ -143,16 +159,12 @@ def evaluate(cfg: EvalConfig, echo: Callable[[str], None] = print, show_progress
             results.set_entry_status("Rejected", False)
             raise AgentError("the agent's sensors are invalid (see the log above); evaluation stopped")
 
-    if cfg.workers <= 1 or len(todo) <= 1:
-        for run in todo:
-            bar.start_route(run)
-            store(run, run_one(run, cfg.agent, cfg.builtins, log_path, bar.route_progress))
-    else:
-        with fork_pool(min(cfg.workers, len(todo))) as pool:
-            jobs = [(run, cfg.agent, cfg.builtins, log_path) for run in todo]
-            for run, out in zip(todo, pool.imap(_pool_job, jobs)):
-                store(run, out)
-    bar.close()
+    tasks = [Task(run.index, (run, cfg.agent, cfg.builtins, log_path), route_timeout_s(run.route)) for run in todo]
+    one = cfg.backend.kind == "local" and (cfg.workers <= 1 or len(todo) <= 1)
+    try:
+        run_tasks(cfg.backend, cfg.workers, _task, tasks, store, bar.route_progress if one else None)
+    finally:
+        bar.close()
     return results.finish(per_km=cfg.per_km, sensors=sensors or [])
 
 
@@ -180,8 +192,10 @@ class _Progress:
             self.route_bar = self._tqdm(desc=f"route {run.route.id} ({run.route.town})", unit="s game", position=1,
                                         leave=False, dynamic_ncols=True, bar_format="{desc}: {n:.0f} s game {postfix}")
 
-    def route_progress(self, info: dict) -> None:
-        if self.route_bar is not None:
+    def route_progress(self, task: Task, info: dict | None) -> None:
+        if self.enabled and self.route_bar is None:
+            self.start_route(task.payload[0])
+        if self.route_bar is not None and info is not None:
             self.route_bar.n = info["game_time"]
             self.route_bar.set_postfix_str(f"RC {info['rc']:.1f}%, infractions {info['infractions']}")
 
