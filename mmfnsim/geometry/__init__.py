@@ -9,13 +9,14 @@ from mmfnsim.geometry.frames import (
     internal_to_gnss,
     internal_yaw_to_carla,
 )
-from mmfnsim.geometry.transforms import Location, Rotation, Transform, wrap_angle
+from mmfnsim.geometry.transforms import Location, Rotation, Transform, Vector3D, wrap_angle
 
 __all__ = [
     "GeoReference",
     "Location",
     "Rotation",
     "Transform",
+    "Vector3D",
     "carla_to_internal",
     "carla_yaw_to_internal",
     "gnss_to_internal",

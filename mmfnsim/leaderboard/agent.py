@@ -2,7 +2,9 @@
 
 A leaderboard agent ports unchanged: subclass :class:`AutonomousAgent`, implement ``setup``,
 ``sensors`` and ``run_step``, and expose ``get_entry_point()`` in the module.  ``--agent`` takes a
-built-in name or a path to such a Python file.
+built-in name or a path to such a Python file; where CARLA and the leaderboard are not installed,
+the file's ``import carla`` and ``from leaderboard.autoagents import autonomous_agent`` get the
+stand-ins of :mod:`mmfnsim.leaderboard.carla_compat`.
 
 Privileged agents (the experts, as in CARLA where they read ``CarlaDataProvider``) reach the World
 and the Town through :attr:`AutonomousAgent.privileged`, available from ``set_global_plan`` on (not
@@ -20,6 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mmfnsim.errors import AgentError
+from mmfnsim.leaderboard.carla_compat import agent_imports
 from mmfnsim.world.control import VehicleControl
 
 if TYPE_CHECKING:
@@ -108,7 +111,8 @@ def load_agent_class(agent: str, builtins: dict[str, str] | None = None) -> type
     sys.modules[spec.name] = module
     sys.path.insert(0, str(path.resolve().parent))
     try:
-        spec.loader.exec_module(module)
+        with agent_imports():
+            spec.loader.exec_module(module)
     except Exception as err:  # noqa: BLE001 - any import failure of user code is reported in one line
         raise AgentError(f"importing the agent failed: {type(err).__name__}: {err}", file=str(path)) from None
     finally:

@@ -167,7 +167,8 @@ class _Runner:
             crash = self._crash(CRASH_SETUP, f"route {cfg.route.id}: agent setup failed: {type(err).__name__}: {err}")
         if agent is not None:
             try:
-                if Track(getattr(agent, "track", Track.SENSORS)) != cfg.options.track:
+                track = getattr(agent, "track", Track.SENSORS)
+                if Track(getattr(track, "value", track)) != cfg.options.track:
                     raise SensorError(f"the agent's track is {agent.track}, the evaluation's {cfg.options.track.value}")
                 rig = self._rig(agent.sensors(), world, town)
             except (SensorError, ValueError) as err:
@@ -259,7 +260,7 @@ class _Runner:
             except MmfnError as err:
                 return self._crash(CRASH_SIMULATION, f"route {cfg.route.id}: sensors failed: {err}"), tick
             try:
-                control = agent.run_step(input_data, t)
+                control = VehicleControl.coerce(agent.run_step(input_data, t))
                 if not isinstance(control, VehicleControl) or not control.is_valid():
                     raise AgentError(f"run_step returned an invalid control: {control!r}")
             except Exception as err:  # noqa: BLE001 - a crashing agent fails its route, the evaluation goes on

@@ -18,6 +18,14 @@ class VehicleControl:
     manual_gear_shift: bool = False
     gear: int = 0
 
+    @classmethod
+    def coerce(cls, control):
+        """``control`` itself, or a copy of an object with these fields (a real ``carla.VehicleControl``)."""
+        names = cls.__dataclass_fields__
+        if isinstance(control, cls) or not all(hasattr(control, name) for name in names):
+            return control
+        return cls(**{name: getattr(control, name) for name in names})
+
     def is_valid(self) -> bool:
         """True when every value is finite and within CARLA's ranges."""
         vals = (self.throttle, self.steer, self.brake)
