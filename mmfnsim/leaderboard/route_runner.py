@@ -2,6 +2,8 @@
 
 A :class:`RouteRun` is the immutable description (route, town, scenarios, seed, options); its
 ``run(agent_class)`` builds a fresh World and agent, loops, and returns the RouteRecord.
+:class:`RouteEpisode` is the one stepping core under it: the evaluator's agent loop and the
+gymnasium environment (:mod:`mmfnsim.envs`) both drive a route through it.
 
 Per tick: snapshot -> sensors -> ``agent.run_step`` -> criteria on that snapshot (the state before
 the control, as the leaderboard's cached state) -> end? -> apply control -> scenario triggers and
@@ -32,6 +34,7 @@ from mmfnsim.leaderboard.scenarios import BEHAVIORS, ActiveScenario, ScenarioSet
 from mmfnsim.leaderboard.statistics import RouteRecord, build_record, route_status
 from mmfnsim.map import RoadOption, Town
 from mmfnsim.world.control import VehicleControl
+from mmfnsim.world.snapshot import Snapshot
 
 EGO_TYPE = "vehicle.lincoln.mkz2017"   # LB1 ego blueprint, rolename "hero"
 
@@ -101,32 +104,59 @@ def _sensor_icons(specs) -> list[str]:
     return [names.get(s.type, s.type) for s in specs]
 
 
-class _Runner:
-    def __init__(self, run: RouteRun, agent_class, town: Town, log, progress):
-        self.cfg = run
-        self.agent_class = agent_class
-        self.town = town
-        self.log = log or (lambda msg: None)
-        self.progress = progress
-        self.icons: list[str] = []
-        self.recorder = None
-        self.failure = ""
+class RouteEpisode:
+    """The stepping core of one route, shared by the evaluator's runner and the gymnasium env.
 
-    # -- build -----------------------------------------------------------------------------------
-    def _scenarios(self, dense: DenseRoute, world, ego_id: int) -> list[ActiveScenario]:
-        if not self.cfg.scenarios:
+    Built: the dense route, the World, the ego, the scenarios, background traffic and the criteria,
+    in LB1's order.  Then :meth:`start` (the spawn tick) and per tick :meth:`observe` (snapshot),
+    :meth:`judge` (the criteria on that snapshot, the state before the control; True = the route
+    ends now) and, unless it ended, :meth:`advance` (scenario control changes, apply the control,
+    scenario triggers and behaviours, ``world.tick()``); :meth:`finish` gives the record.
+    """
+
+    def __init__(self, run: RouteRun, town: Town):
+        from mmfnsim.world.world import World
+
+        self.cfg, self.town = run, town
+        self._wall0 = time.perf_counter()
+        self.meta = {"route_length": route_length(run.route.keypoints), "duration_game": 0.0, "duration_system": 0.0,
+                     "town": run.route.town, "repetition": run.repetition, "seed": run.options.seed}
+        self.dense = densify(run.route, town)
+        self.meta["dense_length"] = self.dense.length
+        self.world = world = World(town, seed=run.world_seed)
+        first = self.dense.waypoints[0]
+        self.ego_id = world.spawn_vehicle(EGO_TYPE, first.x, first.y, first.yaw, role_name="hero")
+        world.ego_id = self.ego_id
+        self.scenarios = self._scenarios()     # LB1: scenario actors before background traffic
+        if run.options.traffic:
+            snap = world.snapshot()
+            world.spawn_background_traffic(avoid=[tuple(p) for p in snap.position[:, :2]])
+        self.meta["scenarios"] = [sc.meta() for sc in self.scenarios]
+        self.criteria = build_criteria(self.dense, town, lights=world.traffic_lights)
+        self.ticks = 0                          # observations so far
+        self.odometer = 0.0
+        self.snapshot: Snapshot | None = None
+        self.ego_row = -1
+        self.game_time = 0.0
+        self.tick_state: TickState | None = None
+        self._last_pos: np.ndarray | None = None
+        self._triggerer: ScenarioTriggerer | None = None
+        self._seen_events = 0
+
+    def _scenarios(self) -> list[ActiveScenario]:
+        cfg, dense = self.cfg, self.dense
+        if not cfg.scenarios:
             return []
-        groups = match_scenarios(dense.carla_positions(), dense.carla_yaw_deg(), dense.options,
-                                 list(self.cfg.scenarios))
-        chosen = sample_scenarios(groups, choice=self.cfg.options.scenario_choice)
+        groups = match_scenarios(dense.carla_positions(), dense.carla_yaw_deg(), dense.options, list(cfg.scenarios))
+        chosen = sample_scenarios(groups, choice=cfg.options.scenario_choice)
         active = []
         for k, match in enumerate(chosen):
             behavior = None
             cls = BEHAVIORS.get(match.event.scenario_type)
             if cls is not None:
-                rng = np.random.default_rng([self.cfg.world_seed & 0xFFFFFFFF, k, 77])
-                setup = ScenarioSetup(world, self.town, dense, match, ego_id, rng,
-                                      {"control_loss_noise": self.cfg.options.control_loss_noise})
+                rng = np.random.default_rng([cfg.world_seed & 0xFFFFFFFF, k, 77])
+                setup = ScenarioSetup(self.world, self.town, dense, match, self.ego_id, rng,
+                                      {"control_loss_noise": cfg.options.control_loss_noise})
                 behavior = cls(setup)
                 try:
                     behavior.setup()
@@ -139,25 +169,86 @@ class _Runner:
             active.append(ActiveScenario(match, behavior, trig))
         return active
 
-    def run(self) -> tuple[RouteRecord, list[str]]:
-        from mmfnsim.world.world import World
+    def start(self) -> None:
+        """The spawn tick: the first observation sees GameTime 0.05."""
+        self._triggerer = ScenarioTriggerer(self.dense, self.scenarios)
+        self.world.tick()
+        self._seen_events = len(self.world.collision_events)
 
+    def observe(self) -> Snapshot:
+        """This tick's snapshot (also ``self.snapshot``, ``ego_row``, ``game_time``); advances the odometer."""
+        world = self.world
+        self.ticks += 1
+        snap = self.snapshot = world.snapshot()
+        self.ego_row = snap.index_of(world.ego_id)
+        ego_pos = snap.position[self.ego_row]
+        if self._last_pos is not None:
+            self.odometer += float(np.hypot(*(ego_pos[:2] - self._last_pos[:2])))
+        self._last_pos = ego_pos.copy()
+        self.game_time = float(world.game_time)
+        return snap
+
+    def judge(self) -> bool:
+        """The criteria on this tick's snapshot with the ego's new contacts; True when the route ends."""
+        world = self.world
+        collisions = tuple(e for e in world.collision_events[self._seen_events:] if e.actor_id == world.ego_id)
+        self._seen_events = len(world.collision_events)
+        self.tick_state = TickState(self.snapshot, self.ego_row, self.game_time, self.town, self.dense, collisions)
+        return self.criteria.update(self.tick_state)
+
+    def advance(self, control: VehicleControl) -> None:
+        """Apply the control (as the active scenarios change it), run the scenarios, tick the World."""
+        world, snap, t = self.world, self.snapshot, self.game_time
+        for sc in self.scenarios:
+            if sc.behavior is not None and sc.triggered and not sc.finished:
+                control = sc.behavior.modify_control(control)
+        world.apply_control(world.ego_id, control)
+        stick = ScenarioTick(snap, t, self._triggerer.cur, self.odometer)
+        for sc in self._triggerer.update(snap.position[self.ego_row]):
+            if sc.behavior is not None:
+                sc.behavior.on_trigger(stick)
+        for sc in self.scenarios:
+            if sc.behavior is not None and sc.triggered and not sc.finished and sc.behavior.tick(stick):
+                sc.finished = True
+                sc.behavior.cleanup()
+        world.tick()
+
+    def finish(self, crash: str = "", failure: str = "") -> RouteRecord:
+        """End the route (scenario cleanup, criteria terminate) and build its record; call once."""
+        cfg = self.cfg
+        for sc in self.scenarios:
+            if sc.behavior is not None:
+                sc.behavior.cleanup()
+        if self.tick_state is not None:
+            self.criteria.terminate(self.tick_state)
+        outcome = route_outcome(self.criteria)
+        meta = self.meta
+        meta["scenarios"] = [sc.meta() for sc in self.scenarios]
+        meta["duration_game"] = float(self.world.game_time)
+        meta["duration_system"] = time.perf_counter() - self._wall0
+        if crash:
+            meta["failure"] = failure
+        status = route_status(outcome.completed, outcome.events, crash)
+        return build_record(cfg.index, cfg.route.name, outcome.events, outcome.route_completion, status, meta)
+
+
+class _Runner:
+    """A leaderboard agent driving a :class:`RouteEpisode` (``mmfn-eval``)."""
+
+    def __init__(self, run: RouteRun, agent_class, town: Town, log, progress):
+        self.cfg = run
+        self.agent_class = agent_class
+        self.town = town
+        self.log = log or (lambda msg: None)
+        self.progress = progress
+        self.icons: list[str] = []
+        self.recorder = None
+        self.failure = ""
+
+    def run(self) -> tuple[RouteRecord, list[str]]:
         cfg, town = self.cfg, self.town
-        wall0 = time.perf_counter()
-        meta = {"route_length": route_length(cfg.route.keypoints), "duration_game": 0.0, "duration_system": 0.0,
-                "town": cfg.route.town, "repetition": cfg.repetition, "seed": cfg.options.seed}
-        dense = densify(cfg.route, town)
-        meta["dense_length"] = dense.length
-        world = World(town, seed=cfg.world_seed)
-        first = dense.waypoints[0]
-        ego = world.spawn_vehicle(EGO_TYPE, first.x, first.y, first.yaw, role_name="hero")
-        world.ego_id = ego
-        scenarios = self._scenarios(dense, world, ego)     # LB1: scenario actors before background traffic
-        if cfg.options.traffic:
-            snap = world.snapshot()
-            world.spawn_background_traffic(avoid=[tuple(p) for p in snap.position[:, :2]])
-        meta["scenarios"] = [sc.meta() for sc in scenarios]
-        criteria = build_criteria(dense, town, lights=world.traffic_lights)
+        episode = RouteEpisode(cfg, town)
+        world, dense = episode.world, episode.dense
         crash = ""
         agent = None
         rig = None
@@ -183,35 +274,21 @@ class _Runner:
                                           rig.specs if rig is not None else ())
         if not crash:
             gps, world_plan = plan_for_agent(dense, town)
-            agent._privileged = PrivilegedAccess(world, town, ego, dense)
+            agent._privileged = PrivilegedAccess(world, town, episode.ego_id, dense)
             try:
                 agent.set_global_plan(gps, world_plan)
             except Exception as err:  # noqa: BLE001
                 crash = self._crash(CRASH_SETUP,
                                     f"route {cfg.route.id}: set_global_plan failed: {type(err).__name__}: {err}")
-        tick = None
         if not crash:
-            crash, tick = self._loop(world, agent, rig, criteria, scenarios, dense)
-        for sc in scenarios:
-            if sc.behavior is not None:
-                sc.behavior.cleanup()
-        if tick is not None:
-            for criterion in criteria.all:
-                criterion.terminate(tick)
+            crash = self._loop(episode, agent, rig)
+        record = episode.finish(crash, self.failure)
         if agent is not None:
             try:
                 agent.destroy()
             except Exception as err:  # noqa: BLE001
                 self.log(f"route {cfg.route.id}: agent destroy() failed: {type(err).__name__}: {err}")
             agent._privileged = None
-        outcome = route_outcome(criteria)
-        meta["scenarios"] = [sc.meta() for sc in scenarios]
-        meta["duration_game"] = float(world.game_time)
-        meta["duration_system"] = time.perf_counter() - wall0
-        if crash:
-            meta["failure"] = self.failure
-        status = route_status(outcome.completed, outcome.events, crash)
-        record = build_record(cfg.index, cfg.route.name, outcome.events, outcome.route_completion, status, meta)
         if self.recorder is not None:
             self.recorder.finish(record)
         return record, self.icons
@@ -236,62 +313,34 @@ class _Runner:
         return SensorRig(sensors, static_scene_from_town(town), geo=town.geo, xodr=town.xodr, seed=self.cfg.world_seed,
                          track=self.cfg.options.track.value, weather=weather)
 
-    # -- loop ------------------------------------------------------------------------------------
-    def _loop(self, world, agent, rig, criteria, scenarios, dense) -> tuple[str, TickState | None]:
+    def _loop(self, episode: RouteEpisode, agent, rig) -> str:
+        """Tick until the route ends; returns the crash kind ('' for none)."""
         cfg = self.cfg
-        triggerer = ScenarioTriggerer(dense, scenarios)
-        world.tick()   # the spawn tick: the first agent call sees GameTime 0.05
-        odometer = 0.0
-        last_pos = None
-        tick = None
-        n = 0
-        seen_events = len(world.collision_events)
+        episode.start()
         while True:
-            n += 1
-            snap = world.snapshot()
-            row = snap.index_of(world.ego_id)
-            ego_pos = snap.position[row]
-            if last_pos is not None:
-                odometer += float(np.hypot(*(ego_pos[:2] - last_pos[:2])))
-            last_pos = ego_pos.copy()
-            t = float(world.game_time)
+            snap = episode.observe()
+            t = episode.game_time
             try:
-                input_data = rig.step(snap, world.ego_id) if rig is not None else {}
+                input_data = rig.step(snap, episode.ego_id) if rig is not None else {}
             except MmfnError as err:
-                return self._crash(CRASH_SIMULATION, f"route {cfg.route.id}: sensors failed: {err}"), tick
+                return self._crash(CRASH_SIMULATION, f"route {cfg.route.id}: sensors failed: {err}")
             try:
                 control = VehicleControl.coerce(agent.run_step(input_data, t))
                 if not isinstance(control, VehicleControl) or not control.is_valid():
                     raise AgentError(f"run_step returned an invalid control: {control!r}")
             except Exception as err:  # noqa: BLE001 - a crashing agent fails its route, the evaluation goes on
                 why = f"route {cfg.route.id}: agent crashed at t={t:.2f}s: {type(err).__name__}: {err}"
-                return self._crash(CRASH_AGENT, why), tick
+                return self._crash(CRASH_AGENT, why)
             control.manual_gear_shift = False
-            collisions = tuple(e for e in world.collision_events[seen_events:] if e.actor_id == world.ego_id)
-            seen_events = len(world.collision_events)
-            tick = TickState(snap, row, t, self.town, dense, collisions)
-            ended = criteria.update(tick)
-            if self.progress is not None and n % 20 == 0:
+            ended = episode.judge()
+            criteria = episode.criteria
+            if self.progress is not None and episode.ticks % 20 == 0:
                 self.progress({"game_time": t, "rc": criteria.route_completion, "infractions": criteria.n_events})
             if self.recorder is not None:
                 self.recorder.tick(snap, input_data, criteria, getattr(agent, "debug_points", None))
-            if ended:
-                return "", tick
-            if cfg.options.max_ticks is not None and n >= cfg.options.max_ticks:
-                return "", tick
-            for sc in scenarios:
-                if sc.behavior is not None and sc.triggered and not sc.finished:
-                    control = sc.behavior.modify_control(control)
-            world.apply_control(world.ego_id, control)
-            stick = ScenarioTick(snap, t, triggerer.cur, odometer)
-            for sc in triggerer.update(ego_pos):
-                if sc.behavior is not None:
-                    sc.behavior.on_trigger(stick)
-            for sc in scenarios:
-                if sc.behavior is not None and sc.triggered and not sc.finished and sc.behavior.tick(stick):
-                    sc.finished = True
-                    sc.behavior.cleanup()
-            world.tick()
+            if ended or (cfg.options.max_ticks is not None and episode.ticks >= cfg.options.max_ticks):
+                return ""
+            episode.advance(control)
 
 
 def format_exception(err: BaseException) -> str:
