@@ -11,6 +11,7 @@ from pathlib import Path
 
 import click
 
+from mmfn.cli import backend_options, interrupted, make_backend
 from mmfnsim.errors import MmfnError
 
 
@@ -33,7 +34,8 @@ def _default_scenarios(routes: str) -> str | None:
 @click.option("--maps", "maps_dir", default=None, type=click.Path(file_okay=False),
               help="A folder of .xodr files for the routes' town names.")
 @click.option("--out", default=None, type=click.Path(file_okay=False), help="Dataset folder.")
-@click.option("--workers", default=1, show_default=True, type=click.IntRange(1), help="Parallel processes.")
+@click.option("--workers", default=1, show_default=True, type=click.IntRange(1),
+              help="Processes (local) or Ray tasks in flight (ray).")
 @click.option("--resume", is_flag=True, help="Continue a killed collection: skip finished routes, redo a half one.")
 @click.option("--seed", default=0, show_default=True, type=int)
 @click.option("--weather-change/--no-weather-change", default=True, show_default=True,
@@ -45,8 +47,9 @@ def _default_scenarios(routes: str) -> str | None:
               help="Print the statistics of an existing dataset and exit.")
 @click.option("--json", "as_json", is_flag=True, help="With --stats: print JSON.")
 @click.option("--quiet", is_flag=True, help="No progress bars.")
+@backend_options
 def collect_main(expert, routes, scenarios, maps_dir, out, workers, resume, seed, weather_change, traffic, route_ids,
-                 max_ticks, stats_dir, as_json, quiet) -> None:
+                 max_ticks, stats_dir, as_json, quiet, backend, ray_address, gpus_per_worker) -> None:
     """Drive routes with an expert and the MMFN sensor rig; save a frame every 10 ticks (2 Hz)."""
     try:
         if stats_dir is not None:
@@ -59,6 +62,9 @@ def collect_main(expert, routes, scenarios, maps_dir, out, workers, resume, seed
             raise click.UsageError("--routes and --out are required (or --stats DIR)")
         from mmfn.data.collector import CollectSettings
         from mmfn.data.driver import CollectConfig, collect
+        from mmfnsim.backend import interrupt_on_sigterm
+
+        chosen = make_backend(backend, ray_address, gpus_per_worker)
 
         if scenarios is None:
             scenarios = _default_scenarios(routes)
@@ -67,16 +73,16 @@ def collect_main(expert, routes, scenarios, maps_dir, out, workers, resume, seed
         settings = CollectSettings(expert=expert, seed=seed, weather_change=weather_change, traffic=traffic,
                                    max_ticks=max_ticks, scenarios=scenarios)
         cfg = CollectConfig(routes=routes, out=out, settings=settings, maps_dir=maps_dir, workers=workers,
-                            resume=resume, route_ids=tuple(route_ids))
-        index = collect(cfg, echo=click.echo, show_progress=not quiet)
+                            resume=resume, route_ids=tuple(route_ids), backend=chosen)
+        with interrupt_on_sigterm():
+            index = collect(cfg, echo=click.echo, show_progress=not quiet)
         click.echo(f"{out}: {index['finished_routes']} routes, {index['frames']} frames"
                    + ("" if index["complete"] else " (incomplete)"))
     except MmfnError as err:
         click.echo(f"error: {err}", err=True)
         sys.exit(2)
     except KeyboardInterrupt:
-        click.echo(f"\ninterrupted: finished routes are kept; continue with --resume (--out {out})", err=True)
-        sys.exit(130)
+        interrupted(f"--out {out}")
 
 
 if __name__ == "__main__":

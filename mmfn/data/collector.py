@@ -334,8 +334,27 @@ def collect_route(job: RouteJob, out_dir: str | Path, settings: CollectSettings,
             from err
     if crash is not None:
         lines.append(f"route {job.route.id}: simulation crashed: {crash}")
+    summary = route_summary(job, settings, record, rec, lines)
+    F.write_atomic(route_dir / "route.json", F.json_bytes(summary))
+    return summary
+
+
+def fail_route(job: RouteJob, out_dir: str | Path, settings: CollectSettings, reason: str) -> dict:
+    """A route whose task never finished (cancelled, its worker lost): no frames, the reason in its log."""
+    route_dir = Path(out_dir) / job.folder
+    if route_dir.exists():
+        shutil.rmtree(route_dir)
+    route_dir.mkdir(parents=True)
+    summary = route_summary(job, settings, None, None, [f"route {job.route.id}: {reason}"])
+    F.write_atomic(route_dir / "route.json", F.json_bytes(summary))
+    return summary
+
+
+def route_summary(job: RouteJob, settings: CollectSettings, record, rec: RouteRecorder | None,
+                  lines: list[str]) -> dict:
+    """``route.json``: the route, the settings, its frames and its outcome (a crash without a record)."""
     frames = rec.frames if rec else 0
-    summary = {
+    return {
         "key": job.key, "file": job.file, "id": job.route.id, "town": job.route.town, "folder": job.folder,
         "repetition": job.run.repetition, "world_seed": job.run.world_seed, **settings.header(),
         "frames": frames, "ticks": rec.ticks if rec else 0,
@@ -346,5 +365,3 @@ def collect_route(job: RouteJob, out_dir: str | Path, settings: CollectSettings,
         "route_length_m": round(job.length, 3), "log": lines,
         "stats": rec.stats.to_json() if rec else RouteStats().to_json(),
     }
-    F.write_atomic(route_dir / "route.json", F.json_bytes(summary))
-    return summary

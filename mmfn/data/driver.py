@@ -1,30 +1,41 @@
-"""``mmfn-collect``: plan the routes, run them (one process or a fork pool), keep the index, resume.
+"""``mmfn-collect``: plan the routes, run them (:mod:`mmfnsim.backend`: this process, a fork pool or
+Ray), keep the index, resume.
 
 Routes come from one XML file or every ``*.xml`` of a folder (sorted); route ``r`` of file
 ``routes_x.xml`` is written to ``DIR/routes_x/<town>_<id>/`` under the key ``routes_x/<id>``.
-Workers only write their own route folders; the parent process alone writes ``index.json``, after
-every finished route.  Routes are independent (their World, sensors, noise and weather are seeded
-from (seed, route, repetition)), so the bytes do not depend on ``workers`` or on resuming.
+Workers (pool processes or Ray tasks) write their own route folders straight into ``DIR``, which on
+a Ray cluster must be storage that every node mounts at the same path; they return only the route
+summary.  The driver process alone writes ``index.json``, after every finished route.  Routes are
+independent (their World, sensors, noise and weather are seeded from (seed, route, repetition)), so
+the bytes do not depend on the backend, ``workers`` or resuming.  A Ray task that never finishes
+(cancelled, its worker lost) leaves a route with no frames and the reason in its ``route.json`` log.
 """
 
 from __future__ import annotations
 
-import multiprocessing as mp
-import queue as queue_mod
-import signal
+import os
+import socket
 import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from mmfn.data.collector import CollectError, CollectSettings, RouteJob, collect_route, expert_class, route_folder
+from mmfn.data.collector import (
+    CollectError,
+    CollectSettings,
+    RouteJob,
+    collect_route,
+    expert_class,
+    fail_route,
+    route_folder,
+)
 from mmfn.data.dataset_index import INDEX, build_index, code_version, read_index, read_route, write_index
-from mmfnsim.leaderboard.evaluator import load_scenarios
+from mmfnsim.backend import Backend, Task, TaskFailure, run_tasks
+from mmfnsim.leaderboard.evaluator import load_scenarios, route_timeout_s
 from mmfnsim.leaderboard.route_file import parse_routes
 from mmfnsim.leaderboard.route_runner import RouteRun
 from mmfnsim.map.town import resolve_town_path
-from mmfnsim.parallel import fork_pool
 
 __all__ = ["CollectConfig", "collect", "plan_jobs", "route_files"]
 
@@ -38,6 +49,7 @@ class CollectConfig:
     workers: int = 1
     resume: bool = False
     route_ids: tuple[str, ...] = ()       # only these route ids (of every file)
+    backend: Backend = field(default_factory=Backend)
 
 
 def route_files(routes: str | Path) -> list[Path]:
@@ -75,32 +87,20 @@ def plan_jobs(cfg: CollectConfig) -> list[RouteJob]:
     return jobs
 
 
-# -- workers ------------------------------------------------------------------------------------
-_QUEUE = None
-
-
-def _init_worker(q) -> None:
-    """Worker set-up: the progress queue, Ctrl-C left to the parent (it terminates the pool)."""
-    global _QUEUE
-    _QUEUE = q
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _pool_job(args):
-    job, out, settings = args
-    q = _QUEUE
-
-    def progress(info: dict) -> None:
-        q.put((job.key, info))
-
-    summary = collect_route(job, out, settings, progress)
-    q.put((job.key, None))
-    return summary
+def _task(payload, progress) -> dict:
+    """One route in a worker; the dataset folder must be visible there (shared storage on a cluster)."""
+    job, out, settings = payload
+    if not (Path(out) / INDEX).is_file():
+        raise CollectError(f"the dataset folder is not visible on {socket.gethostname()} (pid {os.getpid()})",
+                           file=out, hint="with --backend ray on a cluster, --out must be storage that every "
+                                          "node mounts at the same path")
+    return collect_route(job, out, settings, progress)
 
 
 # -- the collection -----------------------------------------------------------------------------
 def collect(cfg: CollectConfig, echo: Callable[[str], None] = print, show_progress: bool = True) -> dict:
     """Collect the dataset; returns the final index."""
+    cfg.backend.check()
     expert_class(cfg.settings.expert)              # fail early on a bad name
     jobs = plan_jobs(cfg)
     out = Path(cfg.out)
@@ -114,7 +114,11 @@ def collect(cfg: CollectConfig, echo: Callable[[str], None] = print, show_progre
         if differs:
             what = ", ".join(f"{k}: {a!r} -> {b!r}" for k, (a, b) in differs.items())
             raise CollectError(f"--resume with other settings than the dataset's ({what})", file=str(out / INDEX))
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise CollectError(f"cannot create the output folder: {err.strerror or err}", file=str(out),
+                           hint="--out must name a folder that can be created") from None
     version = code_version()
     planned = [j.key for j in jobs]
     done: dict[str, dict] = {}
@@ -129,47 +133,26 @@ def collect(cfg: CollectConfig, echo: Callable[[str], None] = print, show_progre
     write_index(out, build_index(header, planned, done, version))
     bars = _Bars(jobs, done, show_progress, min(cfg.workers, max(len(todo), 1)))
 
-    def finished(summary: dict) -> None:
+    def finished(task: Task, summary) -> None:
+        if isinstance(summary, TaskFailure):
+            bars.write(f"route {task.key}: {summary.reason}")
+            summary = fail_route(task.payload[0], out, cfg.settings, summary.reason)
         done[summary["key"]] = summary
         write_index(out, build_index(header, planned, done, version))
         bars.route_done(summary)
 
-    try:
-        if cfg.workers <= 1 or len(todo) <= 1:
-            import cv2
-
-            threads = cv2.getNumThreads()
-            cv2.setNumThreads(1)
-            try:
-                for job in todo:
-                    bars.start(job.key)
-                    finished(collect_route(job, out, cfg.settings, lambda info, k=job.key: bars.update(k, info)))
-            finally:
-                cv2.setNumThreads(threads)
+    def progress(task: Task, info: dict | None) -> None:
+        if info is None:
+            bars.stop(task.key)
         else:
-            _run_pool(cfg, todo, out, bars, finished)
+            bars.update(task.key, info)
+
+    tasks = [Task(job.key, (job, str(out), cfg.settings), route_timeout_s(job.route)) for job in todo]
+    try:
+        run_tasks(cfg.backend, cfg.workers, _task, tasks, finished, progress)
     finally:
         bars.close()
     return build_index(header, planned, done, version)
-
-
-def _run_pool(cfg: CollectConfig, todo: list[RouteJob], out: Path, bars, finished) -> None:
-    ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-    q = ctx.Queue()
-    with fork_pool(min(cfg.workers, len(todo)), _init_worker, (q,)) as pool:
-        pending = {job.key: pool.apply_async(_pool_job, ((job, str(out), cfg.settings),)) for job in todo}
-        while pending:
-            try:
-                key, info = q.get(timeout=0.2)
-                if info is None:
-                    bars.stop(key)
-                else:
-                    bars.update(key, info)
-            except queue_mod.Empty:
-                pass
-            for key in [k for k, r in pending.items() if r.ready()]:
-                result = pending.pop(key)
-                finished(result.get())        # re-raises a worker's CollectError
 
 
 class _Bars:

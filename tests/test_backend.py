@@ -1,0 +1,162 @@
+"""Execution backends: Ray (a local instance, two CPUs) gives the local records and bytes; faults, timeouts."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from mmfnsim.backend import RAY_MISSING, Backend, BackendError
+from mmfnsim.leaderboard.agent import Track
+from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate
+from mmfnsim.leaderboard.results import read_checkpoint
+from mmfnsim.leaderboard.route_file import RouteConfig, write_routes
+from mmfnsim.leaderboard.route_runner import RunOptions
+from mmfnsim.map import Town
+
+ray = pytest.importorskip("ray")
+
+AGENT = str(Path(__file__).with_name("backend_agent.py"))
+TOWN = "Meadowvale"
+RAY = Backend("ray")
+
+
+@pytest.fixture(scope="module")
+def ray_instance():
+    ray.init(num_cpus=2, include_dashboard=False, logging_level="WARNING")
+    yield
+    ray.shutdown()
+
+
+def short_routes(n: int, length: float = 40.0) -> list[RouteConfig]:
+    """``n`` straight routes of ``length`` m from the first spawn points with a lane ahead."""
+    town = Town.load(TOWN)
+    out = []
+    for sp in town.spawn_points:
+        start = town.get_waypoint(float(sp[0]), float(sp[1]))
+        ahead = start.next(length) if start is not None and not start.is_junction else []
+        if ahead:
+            out.append(RouteConfig(str(len(out)), TOWN, np.array([[start.x, -start.y, 0.0],
+                                                                  [ahead[0].x, -ahead[0].y, 0.0]])))
+            if len(out) == n:
+                return out
+    raise AssertionError("not enough routes")
+
+
+@pytest.fixture(scope="module")
+def routes(tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("routes") / "routes_short.xml"
+    write_routes(path, short_routes(3))
+    return path
+
+
+def _eval(tmp_path, routes, name, agent_cfg, backend=Backend(), workers=1, repetitions=1) -> Path:
+    conf = tmp_path / f"{name}.agent.json"
+    conf.write_text(json.dumps(agent_cfg))
+    checkpoint = tmp_path / f"{name}.json"
+    cfg = EvalConfig(routes=str(routes), agent=AGENT, checkpoint=str(checkpoint), workers=workers,
+                     repetitions=repetitions, backend=backend,
+                     options=RunOptions(traffic=False, agent_config=str(conf), track=Track.SENSORS))
+    evaluate(cfg, echo=lambda *_: None, show_progress=False)
+    return checkpoint
+
+
+def comparable(path) -> list[dict]:
+    """The records without their wall time."""
+    out = []
+    for rec in read_checkpoint(path).records:
+        d = rec.to_dict()
+        d["meta"].pop("duration_system")
+        out.append(d)
+    return out
+
+
+@pytest.fixture(scope="module")
+def local_run(routes, tmp_path_factory) -> Path:
+    return _eval(tmp_path_factory.mktemp("local"), routes, "local", {"mode": "follow"}, repetitions=2)
+
+
+def test_ray_gives_the_records_of_one_local_worker(ray_instance, routes, local_run, tmp_path):
+    got = _eval(tmp_path, routes, "ray", {"mode": "follow"}, RAY, workers=2, repetitions=2)
+    assert [r["index"] for r in comparable(got)] == list(range(6))
+    assert comparable(got) == comparable(local_run)
+    assert got.with_suffix(".csv").read_text() == local_run.with_suffix(".csv").read_text()
+
+
+def test_a_killed_worker_is_retried_and_its_route_recorded_once(ray_instance, routes, local_run, tmp_path):
+    pid_file = tmp_path / "pid"
+    box: dict = {}
+
+    def run():
+        try:
+            box["path"] = _eval(tmp_path, routes, "killed", {"mode": "follow", "pid_file": str(pid_file)}, RAY,
+                                workers=2, repetitions=2)
+        except BaseException as err:  # noqa: BLE001 - handed to the test thread
+            box["error"] = err
+
+    driver = threading.Thread(target=run)
+    driver.start()
+    deadline = time.monotonic() + 120
+    while not (pid_file.exists() and pid_file.read_text()) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    pid = int(pid_file.read_text())
+    assert pid != os.getpid()
+    os.kill(pid, signal.SIGKILL)                # the worker, in the middle of its route
+    driver.join(180)
+    assert "error" not in box, box.get("error")
+    assert comparable(box["path"]) == comparable(local_run)
+
+
+def test_an_overrunning_task_is_cancelled_and_recorded_as_failed(ray_instance, routes, tmp_path):
+    quick = Backend("ray", overrun=0.0, grace_s=4.0)
+    path = _eval(tmp_path, routes, "hang", {"mode": "follow", "hang": True}, quick, workers=2)
+    records = read_checkpoint(path).records
+    assert [r.index for r in records] == [0, 1, 2]
+    assert {r.status for r in records} == {"Failed - Simulation crashed"}
+    assert all("cancelled after 4 s of wall time" in r.meta["failure"] for r in records)
+
+
+def test_collection_bytes_equal_on_ray(ray_instance, routes, tmp_path):
+    from mmfn.data.collector import CollectSettings
+    from mmfn.data.driver import CollectConfig, collect
+
+    def files(root: Path) -> dict[str, bytes]:
+        return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*"))
+                if p.is_file() and p.name != "index.json"}
+
+    settings = CollectSettings(max_ticks=30, traffic=False)
+    here, there = tmp_path / "local", tmp_path / "ray"
+    a = collect(CollectConfig(str(routes), str(here), settings, route_ids=("0", "1")), echo=lambda s: None,
+                show_progress=False)
+    b = collect(CollectConfig(str(routes), str(there), settings, workers=2, route_ids=("0", "1"), backend=RAY),
+                echo=lambda s: None, show_progress=False)
+    assert files(here) == files(there) and len(files(here)) == 2 * (2 + 6 * 2)
+    assert {k: v for k, v in a.items() if k != "code_version"} == {k: v for k, v in b.items() if k != "code_version"}
+
+
+def test_without_ray_one_line_and_exit_2(monkeypatch, routes):
+    from mmfn.cli import eval_main
+    from mmfn.cli_collect import collect_main
+
+    monkeypatch.setitem(sys.modules, "ray", None)            # import ray -> ImportError
+    with pytest.raises(BackendError, match="needs Ray"):
+        RAY.check()
+    for main, args in ((eval_main, ["--routes", str(routes)]), (collect_main, ["--routes", str(routes), "--out", "x"])):
+        result = CliRunner().invoke(main, [*args, "--backend", "ray"])
+        assert result.exit_code == 2
+        assert result.output.strip() == f"error: {RAY_MISSING}"
+
+
+def test_bad_backend_options_are_refused():
+    with pytest.raises(BackendError, match="needs --backend ray"):
+        Backend("local", gpus_per_worker=0.5)
+    with pytest.raises(BackendError, match="unknown backend"):
+        Backend("slurm")
