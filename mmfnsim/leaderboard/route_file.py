@@ -132,10 +132,11 @@ def _route(element: _Element, path: Path) -> RouteConfig:
     route_id = _required(element, "id", path)
     town = _required(element, "town", path)
     waypoints = [child for child in element.children if child.tag == "waypoint"]
+    rows = [[_number(wp, key, path) for key in "xyz"] for wp in waypoints]   # a bad attribute first
     if len(waypoints) < 2:
         raise RouteError(f"route {route_id!r} has {len(waypoints)} waypoint(s); at least 2 are needed",
                          file=str(path), line=element.line)
-    keypoints = np.array([[_number(wp, key, path) for key in "xyz"] for wp in waypoints], dtype=np.float64)
+    keypoints = np.array(rows, dtype=np.float64)
     keypoints.setflags(write=False)
     weather, weather_id = _weather(element, path)
     return RouteConfig(id=route_id, town=town, keypoints=keypoints, weather=weather, weather_id=weather_id,

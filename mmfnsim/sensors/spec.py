@@ -18,6 +18,7 @@ __all__ = [
     "GNSS",
     "IMU",
     "LIDAR",
+    "MAX_CAMERA_SIDE",
     "MAX_SENSOR_RADIUS",
     "OPENDRIVE",
     "RADAR",
@@ -39,6 +40,8 @@ SPEEDOMETER = "sensor.speedometer"
 SENSOR_LIMITS = {CAMERA: 4, LIDAR: 1, RADAR: 2, GNSS: 1, IMU: 1, OPENDRIVE: 1, SPEEDOMETER: 1}
 #: Every sensor within this distance of the vehicle origin (LB1 ``MAX_ALLOWED_RADIUS_SENSOR``).
 MAX_SENSOR_RADIUS = 3.0
+#: Largest camera width / height in pixels (ours, not LB1's: rendering takes ~130 bytes per pixel).
+MAX_CAMERA_SIDE = 4096
 
 _POSE_KEYS = ("x", "y", "z", "roll", "pitch", "yaw")
 _PSEUDO = (OPENDRIVE, SPEEDOMETER)
@@ -95,6 +98,9 @@ class SensorSpec:
             w, h = _num(d, "width", 800, sid), _num(d, "height", 600, sid)
             if w < 1 or h < 1 or w != int(w) or h != int(h):
                 raise SensorError(f"sensor '{sid}': width/height must be positive integers, got {w}x{h}")
+            if max(w, h) > MAX_CAMERA_SIDE:
+                raise SensorError(f"sensor '{sid}': camera {int(w)}x{int(h)} is larger than {MAX_CAMERA_SIDE} px "
+                                  "on a side", hint="see docs/sensors.md, Validation")
             fov = _num(d, "fov", 90.0, sid)
             if not 0.0 < fov < 180.0:
                 raise SensorError(f"sensor '{sid}': camera fov must be in (0, 180), got {fov}")

@@ -13,6 +13,8 @@ def test_from_dict_camera_and_defaults():
     assert (s.width, s.height, s.fov, s.y, s.yaw) == (400, 300, 100.0, 0.0, 0.0)
     d = SensorSpec.from_dict({"type": "sensor.camera.rgb", "id": "c"})
     assert (d.width, d.height, d.fov) == (800, 600, 90.0)  # CARLA blueprint defaults
+    big = SensorSpec.from_dict({"type": "sensor.camera.rgb", "id": "c", "width": 4096, "height": 4096})
+    assert (big.width, big.height) == (4096, 4096)          # the largest allowed (docs/sensors.md)
 
 
 def test_radar_fov_used_for_both_axes():
@@ -25,7 +27,9 @@ def test_radar_fov_used_for_both_axes():
 @pytest.mark.parametrize("bad", [{"id": "x"}, {"type": "sensor.camera.rgb"},
                                  {"type": "sensor.camera.rgb", "id": "c", "x": "far"},
                                  {"type": "sensor.camera.rgb", "id": "c", "fov": 200},
-                                 {"type": "sensor.camera.rgb", "id": "c", "width": 0}, "not a dict"])
+                                 {"type": "sensor.camera.rgb", "id": "c", "width": 0},
+                                 {"type": "sensor.camera.rgb", "id": "c", "width": 99999, "height": 99999},
+                                 {"type": "sensor.camera.rgb", "id": "c", "width": 4097}, "not a dict"])
 def test_from_dict_errors(bad):
     with pytest.raises(SensorError):
         SensorSpec.from_dict(bad)
