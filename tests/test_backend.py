@@ -27,6 +27,7 @@ ray = pytest.importorskip("ray")
 AGENT = str(Path(__file__).with_name("backend_agent.py"))
 TOWN = "Meadowvale"
 RAY = Backend("ray")
+LOCAL = Backend()
 
 
 @pytest.fixture(scope="module")
@@ -58,7 +59,7 @@ def routes(tmp_path_factory) -> Path:
     return path
 
 
-def _eval(tmp_path, routes, name, agent_cfg, backend=Backend(), workers=1, repetitions=1) -> Path:
+def _eval(tmp_path, routes, name, agent_cfg, backend=LOCAL, workers=1, repetitions=1) -> Path:
     conf = tmp_path / f"{name}.agent.json"
     conf.write_text(json.dumps(agent_cfg))
     checkpoint = tmp_path / f"{name}.json"

@@ -12,12 +12,16 @@ completes the first 360 deg LiDAR sweep; TransFuser, AIM, CILRS: 1), then a pred
 every second step after step 4 for TransFuser (its action repeat 2).  Waypoint models steer through the
 PID agent (:mod:`mmfn.agents.pid`), CILRS drives from its control outputs.  Every agent sees the 360 deg
 sweep it was trained on (TransFuser's agent fed half a sweep to a net trained on full ones).
+
+A network is loaded once per process, not once per route: every worker process (fork pool or Ray)
+keeps the last few checkpoints it loaded, keyed by folder, model, agent config and the files' mtimes.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -114,6 +118,20 @@ class _OnnxRunner:
         return {k: v[0] for k, v in self.model({k: np.asarray(v)[None] for k, v in inputs.items()}).items()}
 
 
+_LOADED: dict[tuple, tuple] = {}       # this process's networks: key -> (checkpoint config, inputs, runner)
+KEEP_LOADED = 4
+
+
+def _stamp(ckpt_dir: str) -> tuple:
+    """The mtimes of the checkpoint's files (a rewritten checkpoint is loaded again)."""
+    from mmfn.train.checkpoint import CONFIG, WEIGHTS
+
+    try:
+        return tuple(os.stat(Path(ckpt_dir) / name).st_mtime_ns for name in (CONFIG, WEIGHTS))
+    except OSError:
+        return ()
+
+
 class ModelAgent(AutonomousAgent):
     """A trained ``MODEL`` driving through the leaderboard API; subclasses set the class attributes."""
 
@@ -124,20 +142,16 @@ class ModelAgent(AutonomousAgent):
     ACTION_REPEAT = False                   # TransFuser: predict on even steps (and steps <= 4) only
 
     def setup(self, path_to_conf_file: str) -> None:
-        from mmfn.train.checkpoint import load_model
+        import torch
+
+        from mmfn.preprocess.config import PreprocessConfig
 
         self.track = self.TRACK
         self.config = AgentConfig.load(path_to_conf_file, self.MODEL)
-        try:
-            net, ckpt = load_model(self.config.checkpoint, model=self.MODEL)
-        except MmfnError as err:
-            raise AgentError(f"{self.MODEL}: {err}") from None
-        from mmfn.preprocess.config import PreprocessConfig
-
+        torch.set_num_threads(self.config.threads)
+        ckpt, self.inputs, self._runner = self._load()
         self.preprocess = PreprocessConfig.from_dict(ckpt["preprocess"])
-        self.inputs = tuple(net.inputs)
         self.used_sensors = sensors_of(self.inputs)
-        self._runner = self._make_runner(net)
         self.controller = WaypointController(self.GAINS) if self.GAINS is not None else None
         self.sensing: RouteSensing | None = None
         self.step = -1
@@ -145,10 +159,24 @@ class ModelAgent(AutonomousAgent):
         self.debug_points: dict = {}
         self.last_prediction: dict = {}
 
+    def _load(self) -> tuple:
+        """(checkpoint config, inputs, runner) of this process's copy of the network, loaded on first use."""
+        from mmfn.train.checkpoint import load_model
+
+        key = (str(Path(self.config.checkpoint).resolve()), self.MODEL, self.config, _stamp(self.config.checkpoint))
+        if key not in _LOADED:
+            try:
+                net, ckpt = load_model(self.config.checkpoint, model=self.MODEL)
+            except MmfnError as err:
+                raise AgentError(f"{self.MODEL}: {err}") from None
+            while len(_LOADED) >= KEEP_LOADED:
+                del _LOADED[next(iter(_LOADED))]
+            _LOADED[key] = (ckpt, tuple(net.inputs), self._make_runner(net))
+        return _LOADED[key]
+
     def _make_runner(self, net):
         import torch
 
-        torch.set_num_threads(self.config.threads)
         if self.config.backend == "onnx":
             return _OnnxRunner(Path(self.config.checkpoint) / "model.onnx", self.config.threads)
         device = self.config.device
