@@ -3,11 +3,11 @@
     python benchmarks/expert_table.py [--routes routes/neat12.xml] [--maps DIR] [--route-id ID ...]
                                       [--seeds 0 1 2] [--workers 2] [--out docs/results/expert_table.md]
 
-Evaluates ``expert-auto`` and ``expert-mmfn`` with background traffic and all scenarios for each
-seed (checkpoints in benchmarks/results/expert_table/, resumable), then writes per town and overall
-DS, RC and infractions per km (mean ± std over the seeds) as Markdown, followed by every
-infraction and every failed route, each attributed to the scenario whose actor it involved (or to
-background traffic), with the hand-written explanations of ``--notes`` between them.
+Evaluates ``expert-auto``, ``expert-mmfn`` and ``expert-forecast`` (``--experts``) with background
+traffic and all scenarios for each seed (checkpoints in benchmarks/results/expert_table/, resumable),
+then writes per town and overall DS, RC and infractions per km (mean ± std over the seeds) as
+Markdown, followed by every infraction and every failed route, each attributed to the scenario
+whose actor it involved (or to background traffic), with the hand-written explanations of ``--notes`` between them.
 """
 
 from __future__ import annotations
@@ -29,7 +29,8 @@ from mmfnsim.leaderboard.results import read_checkpoint  # noqa: E402
 from mmfnsim.leaderboard.route_runner import RunOptions  # noqa: E402
 from mmfnsim.leaderboard.statistics import INFRACTION_KEYS, km_driven  # noqa: E402
 
-EXPERTS = ("expert-auto", "expert-mmfn")
+EXPERTS = ("expert-auto", "expert-mmfn", "expert-forecast")
+LABELS = {"expert-auto": "AUTO", "expert-mmfn": "MMFN", "expert-forecast": "FORECAST"}
 # MMFN paper, Table I (CARLA 0.9.10, NEAT routes): DS / RC / Infra/km of AUTO and MMFN per town
 PAPER = {"Town01": ((85.90, 94.00), (100.00, 100.00), (0.06, 0.02)),
          "Town02": ((62.58, 60.06), (95.29, 85.09), (0.16, 0.12)),
@@ -95,13 +96,15 @@ def main() -> None:
     ap.add_argument("--notes", default=str(ROOT / "docs" / "results" / "expert_notes.md"),
                     help="Hand-written explanations, inserted before the list of infractions.")
     ap.add_argument("--paper", action="store_true", help="Add the paper's Table I (for the CARLA towns).")
+    ap.add_argument("--experts", nargs="+", choices=EXPERTS, default=list(EXPERTS))
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args()
+    experts = [e for e in EXPERTS if e in args.experts]
     per = defaultdict(lambda: defaultdict(list))      # (expert, town) -> metric -> [per seed]
     lines_inf, lines_fail = [], []
     causes: dict[tuple[str, str, str], int] = defaultdict(int)      # (expert, key, actor) -> count
     towns: list[str] = []
-    for expert in EXPERTS:
+    for expert in experts:
         for seed in args.seeds:
             records = read_checkpoint(run_expert(expert, seed, args)).records
             by_town = defaultdict(list)
@@ -125,12 +128,12 @@ def main() -> None:
            f"Seeds {args.seeds}, background traffic and all scenarios, per town the mean over its routes; "
            "mean ± std over seeds. Infra/km = all infractions of the 9 record keys / km driven "
            "(RC/100 x keypoint route length, TransFuser 2022 style).", "",
-           "| town | DS AUTO | DS MMFN | RC AUTO | RC MMFN | Infra/km AUTO | Infra/km MMFN |",
-           "|---|---|---|---|---|---|---|"]
+           "| town | " + " | ".join(f"{metric} {LABELS[e]}" for metric in ("DS", "RC", "Infra/km") for e in experts)
+           + " |", "|---" * (1 + 3 * len(experts)) + "|"]
     for town in towns + ["overall"]:
-        a, m = per[("expert-auto", town)], per[("expert-mmfn", town)]
-        out.append(f"| {town} | {mean_std(a['ds'])} | {mean_std(m['ds'])} | {mean_std(a['rc'])} "
-                   f"| {mean_std(m['rc'])} | {mean_std(a['infra_km'], 2)} | {mean_std(m['infra_km'], 2)} |")
+        cells = [mean_std(per[(e, town)][metric], digits) for metric, digits in (("ds", 1), ("rc", 1), ("infra_km", 2))
+                 for e in experts]
+        out.append(f"| {town} | " + " | ".join(cells) + " |")
     if args.paper:
         out += ["", "The paper's Table I (CARLA 0.9.10, its NEAT routes; its Infra/km look like the "
                 "leaderboard code's RC-in-percent per-km values, i.e. 100x smaller than infractions/km):", "",

@@ -26,8 +26,8 @@ def _default_scenarios(routes: str) -> str | None:
 
 
 @click.command(context_settings={"help_option_names": ["-h", "--help"]})
-@click.option("--expert", type=click.Choice(["mmfn", "auto"]), default="mmfn", show_default=True,
-              help="The expert that drives and labels (mmfn-spec 1.4 / 1.2).")
+@click.option("--expert", type=click.Choice(["mmfn", "auto", "forecast"]), default="mmfn", show_default=True,
+              help="The expert that drives and labels (mmfn-spec 1.4 / 1.2; forecast: docs/experts.md).")
 @click.option("--routes", default=None, type=click.Path(), help="A route XML file or a folder of them.")
 @click.option("--scenarios", default=None,
               help="Scenario JSON file or folder, or 'none' (default: the shipped scenarios/ folder).")

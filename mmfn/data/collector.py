@@ -45,8 +45,9 @@ from mmfnsim.sensors import MMFN_SENSORS, PRESETS, SensorRig, WeatherParameters,
 __all__ = ["EXPERTS", "CollectError", "CollectSettings", "RouteJob", "RouteRecorder", "collect_route",
            "make_recording_agent"]
 
-#: ``--expert`` names -> expert classes (mmfn-spec 1.4 and 1.2).
-EXPERTS = {"mmfn": "mmfn.experts.mmfn_pilot:MMFNPilot", "auto": "mmfn.experts.auto_pilot:AutoPilot"}
+#: ``--expert`` names -> expert classes (mmfn-spec 1.4 and 1.2; ``forecast``: docs/experts.md).
+EXPERTS = {"mmfn": "mmfn.experts.mmfn_pilot:MMFNPilot", "auto": "mmfn.experts.auto_pilot:AutoPilot",
+           "forecast": "mmfn.experts.forecast_pilot:ForecastPilot"}
 SAVE_EVERY = 10                      # ticks between frames (2 Hz at 20 Hz)
 WEATHER_NAMES = tuple(PRESETS)       # weather_id = index in this tuple
 #: measurements keys of spec 6.2, in its order
