@@ -8,6 +8,7 @@ from pathlib import Path
 import click
 
 from mmfnsim.errors import MmfnError
+from mmfnsim.leaderboard.evaluator import default_scenarios  # noqa: F401  (benchmarks import it from here)
 
 
 def _fail(err: Exception) -> None:
@@ -65,14 +66,6 @@ def interrupted(what: str) -> None:
     """Ctrl-C or SIGTERM: one line, exit 130."""
     click.echo(f"\ninterrupted: finished routes are kept; continue with --resume ({what})", err=True)
     sys.exit(130)
-
-
-def default_scenarios(routes: str) -> str | None:
-    """The shipped scenario files: ``scenarios/`` beside the routes' folder, or in the working directory."""
-    for candidate in (Path(routes).resolve().parent.parent / "scenarios", Path("scenarios")):
-        if candidate.is_dir() and any(candidate.glob("*.json")):
-            return str(candidate)
-    return None
 
 
 @click.command(context_settings={"help_option_names": ["-h", "--help"]})

@@ -65,6 +65,14 @@ def load_scenarios(path: str | None) -> dict[str, list[ScenarioEvent]]:
     return parse_scenarios(p)
 
 
+def default_scenarios(routes: str) -> str | None:
+    """The shipped scenario files: ``scenarios/`` beside the routes' folder, or in the working directory."""
+    for candidate in (Path(routes).resolve().parent.parent / "scenarios", Path("scenarios")):
+        if candidate.is_dir() and any(candidate.glob("*.json")):
+            return str(candidate)
+    return None
+
+
 def plan_runs(cfg: EvalConfig) -> list[RouteRun]:
     routes = parse_routes(cfg.routes)
     if cfg.route_ids:

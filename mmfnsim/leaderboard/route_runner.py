@@ -97,6 +97,19 @@ def plan_for_agent(dense: DenseRoute, town: Town) -> tuple[list, list]:
     return gps, world
 
 
+def sensor_rig(run: RouteRun, town: Town, sensors, track: Track | None = None):
+    """The :class:`~mmfnsim.sensors.rig.SensorRig` of ``sensors`` as the evaluator builds it for ``run``:
+    the route's weather, the run's World seed, the run's track unless ``track`` is given."""
+    from mmfnsim.sensors.rig import SensorRig
+    from mmfnsim.sensors.scene import static_scene_from_town
+    from mmfnsim.sensors.weather import WeatherParameters
+
+    track = Track(track or run.options.track).value
+    weather = WeatherParameters(**run.route.weather, name=run.route.weather_id or "route")
+    return SensorRig(sensors, static_scene_from_town(town), geo=town.geo, xodr=town.xodr, seed=run.world_seed,
+                     track=track, weather=weather)
+
+
 def _sensor_icons(specs) -> list[str]:
     names = {"sensor.camera.rgb": "carla_camera", "sensor.lidar.ray_cast": "carla_lidar",
              "sensor.other.radar": "carla_radar", "sensor.other.gnss": "carla_gnss", "sensor.other.imu": "carla_imu",
@@ -300,18 +313,13 @@ class _Runner:
         return kind
 
     def _rig(self, sensors, world, town):
-        from mmfnsim.sensors.rig import SensorRig
-        from mmfnsim.sensors.scene import static_scene_from_town
         from mmfnsim.sensors.spec import validate_rig
-        from mmfnsim.sensors.weather import WeatherParameters
 
         specs = validate_rig(sensors, self.cfg.options.track.value)
         self.icons = _sensor_icons(specs)
         if not specs:
             return None
-        weather = WeatherParameters(**self.cfg.route.weather, name=self.cfg.route.weather_id or "route")
-        return SensorRig(sensors, static_scene_from_town(town), geo=town.geo, xodr=town.xodr, seed=self.cfg.world_seed,
-                         track=self.cfg.options.track.value, weather=weather)
+        return sensor_rig(self.cfg, town, sensors)
 
     def _loop(self, episode: RouteEpisode, agent, rig) -> str:
         """Tick until the route ends; returns the crash kind ('' for none)."""
