@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mmfnsim.errors import MapError
+
 EARTH_RADIUS_EQUA = 6378137.0  # leaderboard route_manipulation.py
 
 
@@ -45,15 +47,21 @@ class GeoReference:
 
     @classmethod
     def parse(cls, text: str | None) -> GeoReference:
-        """Read ``+lat_0=`` / ``+lon_0=`` from a proj string the way the leaderboard does."""
-        lat, lon = cls.lat_ref, cls.lon_ref
-        if text:
-            for item in text.split():
-                if item.startswith("+lat_0="):
-                    lat = float(item.split("=", 1)[1])
-                elif item.startswith("+lon_0="):
-                    lon = float(item.split("=", 1)[1])
-        return cls(lat, lon)
+        """Read ``+lat_0=`` / ``+lon_0=`` from a proj string the way the leaderboard does.
+
+        A value that is not a finite number raises :class:`MapError` (the leaderboard crashes).
+        """
+        values = {"+lat_0": cls.lat_ref, "+lon_0": cls.lon_ref}
+        for item in (text or "").split():
+            key, _, raw = item.partition("=")
+            if key in values and item.startswith(key + "="):
+                try:
+                    values[key] = float(raw)
+                except ValueError:
+                    values[key] = math.nan
+                if not math.isfinite(values[key]):
+                    raise MapError(f"geoReference {key}={raw!r} is not a finite number")
+        return cls(values["+lat_0"], values["+lon_0"])
 
 
 def internal_to_gnss(x, y, z, geo: GeoReference):

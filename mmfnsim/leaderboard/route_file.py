@@ -91,6 +91,8 @@ def _read_tree(path: Path) -> _Element:
                          line=err.lineno) from None
     except _Refused as err:
         raise RouteError(err.what, file=str(path), line=err.line) from None
+    except LookupError as err:   # the XML declaration names an encoding Python does not know
+        raise RouteError(f"cannot decode the file: {err}", file=str(path)) from None
     return roots[0]
 
 

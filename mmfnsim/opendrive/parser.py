@@ -9,12 +9,14 @@ entity declarations are refused, so there is no external entity or entity expans
 from __future__ import annotations
 
 import contextlib
+import math
 import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from xml.parsers import expat
 
 from mmfnsim.errors import MapError
+from mmfnsim.geometry.frames import GeoReference
 from mmfnsim.opendrive.model import (
     Connection,
     Controller,
@@ -39,6 +41,8 @@ _SPEED_UNITS = {"m/s": 1.0, "mph": 0.44704, "km/h": 1.0 / 3.6, "kmh": 1.0 / 3.6}
 _DECL = re.compile(r"<\?xml[^>]*\?>")
 _ENCODING = re.compile(rb"""<\?xml[^>]*encoding=["']([A-Za-z0-9._-]+)["']""")
 _DTD = re.compile(r"<!DOCTYPE|<!ENTITY")
+#: Longest road we build (ours; CARLA's towns have roads of a few km): bounds the Town's memory.
+MAX_ROAD_LENGTH = 100_000.0
 
 
 class _Context:
@@ -71,11 +75,14 @@ class _Context:
         raw = el.get(name)
         if raw is not None:
             try:
-                return float(raw)
+                value = float(raw)
             except ValueError:
                 if raw.strip() or default is None:
                     raise self.error(el, f"<{el.tag}> attribute {name}={raw!r} is not a number") from None
                 return default
+            if not math.isfinite(value):
+                raise self.error(el, f"<{el.tag}> attribute {name}={raw!r} is not a finite number")
+            return value
         if default is None:
             raise self.error(el, f"<{el.tag}> is missing the attribute '{name}'")
         return default
@@ -84,6 +91,8 @@ class _Context:
         value = self.num(el, name, None if default is None else float(default))
         if value != int(value):
             raise self.error(el, f"<{el.tag}> attribute {name}={el.get(name)!r} is not an integer")
+        if not -2 ** 31 <= value < 2 ** 31:   # ids and counts are stored as int32
+            raise self.error(el, f"<{el.tag}> attribute {name}={el.get(name)!r} is out of the 32-bit range")
         return int(value)
 
 
@@ -145,13 +154,18 @@ def parse_string(text: str, path: str = "<string>") -> OpenDrive:
 
 def _header(ctx: _Context, el: ET.Element) -> Header:
     geo = el.find("geoReference")
+    geo_reference = (geo.text or "").strip() if geo is not None else ""
+    try:
+        GeoReference.parse(geo_reference)
+    except MapError as err:
+        raise ctx.error(geo, err.message) from None
     return Header(
         rev_major=ctx.int_(el, "revMajor", 1), rev_minor=ctx.int_(el, "revMinor", 4),
         name=el.get("name", ""), version=el.get("version", ""), date=el.get("date", ""),
         vendor=el.get("vendor", ""),
         north=ctx.num(el, "north", 0.0), south=ctx.num(el, "south", 0.0),
         east=ctx.num(el, "east", 0.0), west=ctx.num(el, "west", 0.0),
-        geo_reference=(geo.text or "").strip() if geo is not None else "",
+        geo_reference=geo_reference,
     )
 
 
@@ -298,7 +312,7 @@ def _road(ctx: _Context, el: ET.Element) -> Road:
                 z_offset=ctx.num(s, "zOffset", 0.0), h_offset=ctx.num(s, "hOffset", 0.0),
                 orientation=s.get("orientation", "+"), dynamic=s.get("dynamic", "no") == "yes",
                 country=s.get("country", ""), type=s.get("type", ""), subtype=s.get("subtype", ""),
-                value=float(value) if value not in (None, "") else None,
+                value=ctx.num(s, "value") if value not in (None, "") else None,
                 height=ctx.num(s, "height", 0.0), width=ctx.num(s, "width", 0.0),
                 validities=_validities(ctx, s)))
         for r in sig_node.findall("signalReference"):
@@ -309,6 +323,8 @@ def _road(ctx: _Context, el: ET.Element) -> Road:
     length = ctx.num(el, "length")
     if length < 0:
         raise ctx.error(el, f"road {road_id} has negative length {length}")
+    if length > MAX_ROAD_LENGTH:
+        raise ctx.error(el, f"road {road_id} is {length:g} m long, more than {MAX_ROAD_LENGTH:g} m")
     return Road(
         id=road_id, name=el.get("name", ""), length=length, junction=el.get("junction", "-1"),
         predecessor=pred, successor=succ, plan_view=geometries, elevation=elevation,

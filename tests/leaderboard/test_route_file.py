@@ -221,3 +221,13 @@ def test_write_routes_round_trips(tmp_path):
 def test_write_routes_refuses_short_routes(tmp_path):
     with pytest.raises(RouteError):
         write_routes(tmp_path / "x.xml", [RouteConfig(id="0", town="T", keypoints=np.zeros((1, 3)))])
+
+
+def test_a_lone_waypoint_with_a_bad_number_names_the_attribute(tmp_path):
+    err = error_for(tmp_path, routes_xml('<route id="0" town="Town01">\n<waypoint x="abc" y="1" z="0"/>\n</route>'))
+    assert err.line == 3 and err.message == "<waypoint> attribute x='abc' is not a finite number"
+
+
+def test_unknown_encoding_is_a_route_error(tmp_path):   # found by tests/fuzz
+    err = error_for(tmp_path, '<?xml version="1.0" encoding="abc"?>\n' + routes_xml(ROUTE.format(id=0, body=TWO_WP)))
+    assert "cannot decode the file" in err.message and "abc" in err.message

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from mmfnsim.errors import MapError
@@ -77,3 +79,23 @@ def test_zero_width_and_none_lanes_are_not_matched():
         '<lane id="-2" type="driving" level="false"><width sOffset="0" a="0.0"'), "zw")
     wp = town.get_waypoint(50.0, -3.4)
     assert wp.lane_id == -1
+
+
+@pytest.mark.parametrize("old, new, message", [          # found by tests/fuzz
+    ('revMinor="4"', 'revMinor="nan"', "revMinor='nan' is not a finite number"),
+    ('<geometry s="0" x="0"', '<geometry s="0" x="inf"', "x='inf' is not a finite number"),
+    ('<lane id="-1"', '<lane id="-2147483649"', "id='-2147483649' is out of the 32-bit range"),
+    ('length="200.0" id="1"', 'length="1e17" id="1"', "road 1 is 1e+17 m long, more than 100000 m"),
+    ("+lat_0=49", "+lat_0=4x9", "geoReference +lat_0='4x9' is not a finite number"),
+])
+def test_numbers_the_map_cannot_use(old, new, message):
+    text = samples.multi_lane_road()
+    assert old in text
+    with pytest.raises(MapError, match=re.escape(message)):
+        parse_string(text.replace(old, new, 1), "odd.xodr")
+
+
+def test_a_signal_value_that_is_not_a_number():   # found by tests/fuzz
+    text = samples.t_junction().replace('subtype="-1"', 'subtype="-1" value="abc"', 1)
+    with pytest.raises(MapError, match="value='abc' is not a number"):
+        parse_string(text, "odd.xodr")
