@@ -10,7 +10,6 @@ import threading
 import time
 from pathlib import Path
 
-import numpy as np
 import pytest
 from click.testing import CliRunner
 
@@ -18,14 +17,13 @@ from mmfnsim.backend import RAY_MISSING, Backend, BackendError
 from mmfnsim.leaderboard.agent import Track
 from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate
 from mmfnsim.leaderboard.results import read_checkpoint
-from mmfnsim.leaderboard.route_file import RouteConfig, write_routes
+from mmfnsim.leaderboard.route_file import write_routes
 from mmfnsim.leaderboard.route_runner import RunOptions
-from mmfnsim.map import Town
+from tests.fault_agent import short_routes
 
 ray = pytest.importorskip("ray")
 
-AGENT = str(Path(__file__).with_name("backend_agent.py"))
-TOWN = "Meadowvale"
+AGENT = str(Path(__file__).with_name("fault_agent.py"))
 RAY = Backend("ray")
 LOCAL = Backend()
 
@@ -35,21 +33,6 @@ def ray_instance():
     ray.init(num_cpus=2, include_dashboard=False, logging_level="WARNING")
     yield
     ray.shutdown()
-
-
-def short_routes(n: int, length: float = 40.0) -> list[RouteConfig]:
-    """``n`` straight routes of ``length`` m from the first spawn points with a lane ahead."""
-    town = Town.load(TOWN)
-    out = []
-    for sp in town.spawn_points:
-        start = town.get_waypoint(float(sp[0]), float(sp[1]))
-        ahead = start.next(length) if start is not None and not start.is_junction else []
-        if ahead:
-            out.append(RouteConfig(str(len(out)), TOWN, np.array([[start.x, -start.y, 0.0],
-                                                                  [ahead[0].x, -ahead[0].y, 0.0]])))
-            if len(out) == n:
-                return out
-    raise AssertionError("not enough routes")
 
 
 @pytest.fixture(scope="module")

@@ -215,6 +215,31 @@ def test_resume_after_a_kill_gives_the_same_dataset(dataset, route_file, tmp_pat
         collect(_cfg(route_file, out, resume=True, seed=5), echo=lambda s: None, show_progress=False)
 
 
+def test_sigterm_stops_the_workers_and_resumes_to_the_same_bytes(dataset, route_file, tmp_path):
+    out = tmp_path / "terminated"
+    cmd = [sys.executable, "-m", "mmfn.cli_collect", "--routes", str(route_file), "--out", str(out),
+           "--max-ticks", str(TICKS), "--scenarios", "none", "--quiet", "--workers", "2"]
+    proc = subprocess.Popen(cmd, cwd=REPO, env={**os.environ, "PYTHONPATH": str(REPO)}, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE)
+    marker = _route_dir(out, 1) / "measurements" / "0003.json"
+    deadline = time.monotonic() + 120
+    while not marker.exists() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    workers = [int(c) for t in Path(f"/proc/{proc.pid}/task").glob("*") for c in (t / "children").read_text().split()]
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(60) == 130
+    assert "interrupted: finished routes are kept" in proc.stderr.read().decode()
+    proc.stderr.close()
+    deadline = time.monotonic() + 30
+    while [w for w in workers if Path(f"/proc/{w}").exists()] and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert len(workers) == 2 and not [w for w in workers if Path(f"/proc/{w}").exists()]
+    assert not json.loads((out / "index.json").read_text())["complete"]
+    collect(_cfg(route_file, out, resume=True), echo=lambda s: None, show_progress=False)
+    a, b = _files(dataset), _files(out)
+    assert a.keys() == b.keys() and [k for k in a if a[k] != b[k]] == []
+
+
 def test_stats_cli(dataset):
     s = dataset_stats(dataset)
     assert s["frames"] == 33 and s["towns"][TOWN]["frames"] == 33 and s["routes"] == 3

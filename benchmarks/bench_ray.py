@@ -1,0 +1,131 @@
+"""Scaling of the evaluation: wall time with 1 and 2 workers, the local backend against Ray.
+
+    python benchmarks/bench_ray.py [--routes routes/neat12.xml] [--agent expert-mmfn] [--workers 1,2]
+                                   [--backends local,ray] [--route-id ID ...] [--noop 200] [--json]
+
+Evaluates the routes (traffic and the shipped scenarios) once per (backend, workers), in the order
+local 1, ray 1, local 2, ray 2, and checks that every run gives the same records (wall time aside).
+Ray runs start their own local instance (its start-up is timed apart and included in the wall
+time).  The per-route overhead of Ray is (Ray wall - local wall) / routes at the same worker count;
+``--noop`` also times that many empty tasks through each backend (the bare dispatch cost).  The
+load average is recorded before and after every run, as other jobs share the machine.  Results go
+to benchmarks/results/bench_ray.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from mmfn.cli import agent_track, builtin_agents, default_scenarios  # noqa: E402
+from mmfnsim.backend import Backend, Task, run_tasks  # noqa: E402
+from mmfnsim.leaderboard.agent import Track  # noqa: E402
+from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate  # noqa: E402
+from mmfnsim.leaderboard.results import read_checkpoint  # noqa: E402
+from mmfnsim.leaderboard.route_runner import RunOptions  # noqa: E402
+
+
+def _noop(payload, progress):
+    return payload
+
+
+def records(path: Path) -> list[dict]:
+    out = []
+    for rec in read_checkpoint(path).records:
+        d = rec.to_dict()
+        d["meta"].pop("duration_system")
+        out.append(d)
+    return out
+
+
+def evaluation(args, backend: str, workers: int, out: Path) -> dict:
+    builtins = builtin_agents()
+    checkpoint = out / f"{backend}_{workers}.json"
+    cfg = EvalConfig(routes=args.routes, agent=args.agent, checkpoint=str(checkpoint), builtins=builtins,
+                     scenarios=default_scenarios(args.routes), workers=workers, route_ids=tuple(args.route_id),
+                     options=RunOptions(track=Track(agent_track(args.agent, builtins))), backend=Backend(backend))
+    load0 = os.getloadavg()
+    ray_start = 0.0
+    t0 = time.perf_counter()
+    if backend == "ray":
+        import ray
+
+        ray.init(num_cpus=max(workers, os.cpu_count() or 1), include_dashboard=False, logging_level="WARNING")
+        ray_start = time.perf_counter() - t0
+    try:
+        evaluate(cfg, echo=lambda *_: None, show_progress=False)
+    finally:
+        if backend == "ray":
+            ray.shutdown()
+    wall = time.perf_counter() - t0
+    recs = records(checkpoint)
+    return {"backend": backend, "workers": workers, "wall_s": round(wall, 2), "ray_start_s": round(ray_start, 2),
+            "routes": len(recs), "game_s": round(sum(r["meta"]["duration_game"] for r in recs), 2),
+            "load_before": [round(v, 2) for v in load0], "load_after": [round(v, 2) for v in os.getloadavg()],
+            "records": recs}
+
+
+def noop_dispatch(backend: str, n: int) -> float:
+    """Milliseconds per empty task (one worker; Ray's start-up excluded)."""
+    tasks = [Task(i, i) for i in range(n)]
+    if backend == "ray":
+        import ray
+
+        ray.init(num_cpus=1, include_dashboard=False, logging_level="WARNING")
+        run_tasks(Backend("ray"), 1, _noop, tasks[:5], lambda t, r: None)      # the worker process starts
+    t0 = time.perf_counter()
+    try:
+        run_tasks(Backend(backend), 1, _noop, tasks, lambda t, r: None)
+    finally:
+        if backend == "ray":
+            ray.shutdown()
+    return 1000 * (time.perf_counter() - t0) / n
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--routes", default=str(ROOT / "routes" / "neat12.xml"))
+    ap.add_argument("--agent", default="expert-mmfn")
+    ap.add_argument("--workers", default="1,2")
+    ap.add_argument("--backends", default="local,ray")
+    ap.add_argument("--route-id", action="append", default=[])
+    ap.add_argument("--noop", type=int, default=200, help="Empty tasks timed per backend (0: none).")
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+    out = Path(tempfile.mkdtemp(prefix="bench-ray-"))
+    runs = []
+    for workers in [int(w) for w in args.workers.split(",")]:
+        for backend in args.backends.split(","):
+            runs.append(evaluation(args, backend, workers, out))
+            r = runs[-1]
+            print(f"{backend:>5} x{workers}: {r['wall_s']:8.1f} s wall, {r['routes']} routes, "
+                  f"load {r['load_before'][0]:.2f} -> {r['load_after'][0]:.2f}", flush=True)
+    identical = all(r["records"] == runs[0]["records"] for r in runs)
+    by = {(r["backend"], r["workers"]): r for r in runs}
+    overhead = {str(w): round((by["ray", w]["wall_s"] - by["local", w]["wall_s"]) / by["local", w]["routes"], 2)
+                for (b, w) in by if b == "ray" and ("local", w) in by}
+    noop = {b: round(noop_dispatch(b, args.noop), 3) for b in args.backends.split(",")} if args.noop else {}
+    result = {"routes_file": args.routes, "agent": args.agent, "route_ids": args.route_id,
+              "machine": platform.machine(), "cpus": os.cpu_count(), "records_identical": identical,
+              "runs": [{k: v for k, v in r.items() if k != "records"} for r in runs],
+              "ray_overhead_s_per_route": overhead, "noop_task_ms": noop}
+    (ROOT / "benchmarks" / "results").mkdir(parents=True, exist_ok=True)
+    (ROOT / "benchmarks" / "results" / "bench_ray.json").write_text(json.dumps(result, indent=2))
+    if args.json:
+        print(json.dumps(result))
+        return
+    print(f"records identical across runs: {identical}")
+    print(f"Ray overhead per route (s): {overhead}; empty task (ms): {noop}")
+
+
+if __name__ == "__main__":
+    main()
