@@ -78,6 +78,8 @@ class LeaderboardRouteEnv(gym.Env):
         self.render_mode = render_mode
         self.obs_adapter = lookup("obs", obs)() if isinstance(obs, str) else obs
         self.action_adapter = lookup("action", action)() if isinstance(action, str) else action
+        if not isinstance(self.obs_adapter, ObservationAdapter) or not isinstance(self.action_adapter, ActionAdapter):
+            raise MmfnError(f"obs and action must be names or adapter instances, got {obs!r} and {action!r}")
         if isinstance(expert, str):
             found = lookup("expert", expert)
             expert = found if isinstance(found, type) else load_agent_class(expert, {expert: found})
@@ -88,6 +90,7 @@ class LeaderboardRouteEnv(gym.Env):
         self._maps_dir = maps_dir
         self._town_paths: dict[str, str] = {}
         self.episode: RouteEpisode | None = None
+        self.route_length = 0.0
         self.expert: AutonomousAgent | None = None
         self.record: dict | None = None            # the finished route's leaderboard record
         self._viewer = BevObservation() if render_mode == "rgb_array" else None
@@ -111,7 +114,7 @@ class LeaderboardRouteEnv(gym.Env):
                        RunOptions(seed=run_seed, **self._options))
         self.episode = episode = RouteEpisode(run, Town.shared(path))
         self.record = None
-        self._total = float(route_arrays(episode.dense).total)
+        self.route_length = float(route_arrays(episode.dense).total)    # L: metres of the dense route
         self._progress = 0.0
         self._off_lane = 0.0
         self._events = 0
@@ -139,7 +142,7 @@ class LeaderboardRouteEnv(gym.Env):
         obs = self.obs_adapter.observe(self)
         reasons = episode.criteria.ended_by
         terminated = any(r in TERMINATING for r in reasons)
-        truncated = ended and not terminated
+        truncated = not terminated and any(r in TRUNCATING for r in reasons)
         if ended:
             self.record = episode.finish().to_dict()
             self._close_expert()
@@ -148,17 +151,17 @@ class LeaderboardRouteEnv(gym.Env):
     def _reward(self) -> float:
         """Metres of new progress, less new off-lane metres and ``L * (1 - p)`` per new infraction."""
         criteria = self.episode.criteria
-        progress = criteria.route_completion / 100.0 * self._total
+        progress = criteria.route_completion / 100.0 * self.route_length
         off_lane = float(criteria.outside_lanes.wrong_distance)
         events = [e for e in criteria.events() if e.key != OUTSIDE_LANES]
         new = events[self._events:]
         reward = (progress - self._progress) - (off_lane - self._off_lane)
-        reward -= self._total * sum(1.0 - PENALTY.get(e.key, 1.0) for e in new)
+        reward -= self.route_length * sum(1.0 - PENALTY.get(e.key, 1.0) for e in new)
         self._progress, self._off_lane, self._events = progress, off_lane, len(events)
         return float(reward)
 
     def _info(self) -> dict:
-        """The running leaderboard record; the final ``record`` and the expert's action when there are."""
+        """The running leaderboard record, then the final ``record`` or the expert's action for this tick."""
         episode = self.episode
         criteria = episode.criteria
         events = criteria.events()
@@ -177,9 +180,14 @@ class LeaderboardRouteEnv(gym.Env):
         if self.record is not None:
             info["record"] = self.record
         elif self.expert is not None:
-            control = self.expert.run_step({}, episode.game_time)
-            info["expert_action"] = np.array([control.steer, control.throttle, control.brake], np.float32)
+            info["expert_action"] = self._expert_action()
         return info
+
+    def _expert_action(self) -> np.ndarray:
+        """The expert's control for this tick's observation, (steer, throttle, brake) float32; it reads the
+        World through its privileged access, so it gets no sensor data."""
+        control = self.expert.run_step({}, self.episode.game_time)
+        return np.array([control.steer, control.throttle, control.brake], np.float32)
 
     def _close_expert(self) -> None:
         if self.expert is not None:

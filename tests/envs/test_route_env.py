@@ -135,7 +135,7 @@ def test_episode_gives_the_evaluators_record_and_expert_actions():
         r["meta"] = {k: v for k, v in r["meta"].items() if k != "duration_system"}
     assert ours == theirs
     assert ours["meta"]["scenarios"]                        # the route has a scenario attached
-    length = env._total
+    length = env.route_length
     infractions = sum(1 - PENALTY.get(k, 1.0) for k, msgs in record["infractions"].items() for _ in msgs)
     assert sum(rewards) == pytest.approx(length * (1 - infractions), abs=1e-6)
 
@@ -150,7 +150,7 @@ def test_collision_penalty_is_the_leaderboard_coefficient_times_the_route_length
         if info["infractions"]["collisions_vehicle"]:
             break
     assert info["infractions"]["collisions_vehicle"] == 1
-    penalty = env._total * (1 - PENALTY["collisions_vehicle"])           # 0.4 * 53.5 m
+    penalty = env.route_length * (1 - PENALTY["collisions_vehicle"])           # 0.4 * 53.5 m
     assert -penalty <= reward < -penalty + 1.0                              # less this step's progress
     assert info["penalty"] == pytest.approx(0.6) and info["ds"] == pytest.approx(0.6 * info["rc"])
 
