@@ -19,7 +19,6 @@ keeps the last few checkpoints it loaded, keyed by folder, model, agent config a
 
 from __future__ import annotations
 
-import json
 import math
 import os
 from dataclasses import dataclass
@@ -32,7 +31,7 @@ from mmfn.agents.sensing import RouteSensing
 from mmfn.models.inputs import sensors_of
 from mmfn.preprocess import frame_inputs
 from mmfnsim.errors import AgentError, MmfnError
-from mmfnsim.leaderboard.agent import AutonomousAgent, Track
+from mmfnsim.leaderboard.agent import AutonomousAgent, Track, config_int, read_json_config
 from mmfnsim.sensors import MMFN_SENSORS
 from mmfnsim.world.control import VehicleControl
 
@@ -59,12 +58,8 @@ class AgentConfig:
     @classmethod
     def load(cls, conf: str, model: str) -> AgentConfig:
         text = (conf or "").strip()
-        data: dict = {}
-        if text.startswith("{"):
-            data = _json(text, "--agent-config")
-        elif text and Path(text).is_file():
-            data = _json(Path(text).read_text(), text)
-        elif text:
+        data = read_json_config(text, "agent config") if text else {}
+        if data is None:
             data = {"checkpoint": text}
         unknown = sorted(set(data) - {"checkpoint", "device", "backend", "threads"})
         if unknown:
@@ -76,20 +71,10 @@ class AgentConfig:
                                  hint="pass --agent-config CKPT_DIR (an mmfn-train folder)")
             data["checkpoint"] = str(shipped)
         cfg = cls(str(data["checkpoint"]), str(data.get("device", "cpu")), str(data.get("backend", "torch")),
-                  int(data.get("threads", 1)))
-        if cfg.device not in ("cpu", "cuda", "auto") or cfg.backend not in ("torch", "onnx") or cfg.threads < 1:
+                  config_int(data, "threads", 1, "agent config", minimum=1))
+        if cfg.device not in ("cpu", "cuda", "auto") or cfg.backend not in ("torch", "onnx"):
             raise AgentError(f"bad agent config {cfg}", hint="device cpu|cuda|auto, backend torch|onnx, threads >= 1")
         return cfg
-
-
-def _json(text: str, where: str) -> dict:
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise AgentError(f"agent config is not valid JSON: {err}", file=where) from None
-    if not isinstance(data, dict):
-        raise AgentError("agent config must be a JSON object", file=where)
-    return data
 
 
 class _TorchRunner:

@@ -14,17 +14,15 @@ sensors (no sensor cost); data collection asks for ``"sensors": "mmfn"``.
 
 from __future__ import annotations
 
-import json
 import zlib
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from mmfn.experts.geometry import from_world
 from mmfn.experts.hazards import Ego, SignalSet, light_volumes, split_snapshot
 from mmfnsim.errors import AgentError
-from mmfnsim.leaderboard.agent import AutonomousAgent, Track
+from mmfnsim.leaderboard.agent import AutonomousAgent, Track, config_int, read_json_config
 from mmfnsim.map import RoadOption
 from mmfnsim.world.control import VehicleControl
 
@@ -50,18 +48,9 @@ class ExpertConfig:
         elif not conf:
             data = {}
         else:
-            text = str(conf).strip()
-            if not text.startswith("{"):
-                path = Path(text)
-                if not path.is_file():
-                    raise AgentError(f"expert config not found: {text}", hint="a JSON file or an inline JSON object")
-                text = path.read_text()
-            try:
-                data = json.loads(text)
-            except json.JSONDecodeError as err:
-                raise AgentError(f"expert config is not valid JSON: {err}") from None
-            if not isinstance(data, dict):
-                raise AgentError("expert config must be a JSON object")
+            data = read_json_config(str(conf), "expert config")
+            if data is None:
+                raise AgentError(f"expert config not found: {conf}", hint="a JSON file or an inline JSON object")
         unknown = set(data) - {"sensors", "track", "seed", "steer_noise"}
         if unknown:
             raise AgentError(f"unknown expert config keys: {sorted(unknown)}",
@@ -73,7 +62,10 @@ class ExpertConfig:
             track = Track(str(data.get("track", "SENSORS")).upper())
         except ValueError:
             raise AgentError(f"expert config 'track' must be SENSORS or MAP, got {data.get('track')!r}") from None
-        return cls(sensors, track, int(data.get("seed", 0)), bool(data.get("steer_noise", True)))
+        steer_noise = data.get("steer_noise", True)
+        if not isinstance(steer_noise, bool):
+            raise AgentError(f"expert config 'steer_noise' must be true or false, got {steer_noise!r}")
+        return cls(sensors, track, config_int(data, "seed", 0, "expert config"), steer_noise)
 
 
 def mmfn_rig(track: Track) -> list[dict]:

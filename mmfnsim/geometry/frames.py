@@ -53,8 +53,8 @@ class GeoReference:
         """
         values = {"+lat_0": cls.lat_ref, "+lon_0": cls.lon_ref}
         for item in (text or "").split():
-            key, _, raw = item.partition("=")
-            if key in values and item.startswith(key + "="):
+            key, equals, raw = item.partition("=")
+            if equals and key in values:
                 try:
                     values[key] = float(raw)
                 except ValueError:

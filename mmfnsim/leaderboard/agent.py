@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import json
+import math
 import sys
 from dataclasses import dataclass
 from enum import Enum
@@ -91,6 +93,41 @@ class AutonomousAgent:
         if self._privileged is None:
             raise AgentError("privileged access is only available during a route (from set_global_plan on)")
         return self._privileged
+
+
+def read_json_config(conf: str, what: str) -> dict | None:
+    """``--agent-config`` as a JSON object: inline (``{...}``) or a JSON file; None when it is neither.
+
+    Raises :class:`AgentError` for invalid JSON, a JSON value that is not an object, or a file that
+    cannot be read.
+    """
+    text = conf.strip()
+    where = "--agent-config"
+    if not text.startswith("{"):
+        try:
+            if not Path(text).is_file():
+                return None
+            where, text = text, Path(text).read_text(encoding="utf-8")
+        except (OSError, ValueError) as err:   # ValueError: a NUL byte in the path, or not UTF-8
+            raise AgentError(f"cannot read the {what}: {err}", file=where) from None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise AgentError(f"{what} is not valid JSON: {err}", file=where) from None
+    if not isinstance(data, dict):
+        raise AgentError(f"{what} must be a JSON object", file=where)
+    return data
+
+
+def config_int(data: dict, key: str, default: int, what: str, minimum: int | None = None) -> int:
+    """``data[key]`` as an int (a JSON integer or an integral number), at least ``minimum``."""
+    value = data.get(key, default)
+    ok = not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value) \
+        and value == int(value) and (minimum is None or value >= minimum)
+    if not ok:
+        at_least = "" if minimum is None else f" >= {minimum}"
+        raise AgentError(f"{what} '{key}' must be an integer{at_least}, got {value!r}")
+    return int(value)
 
 
 def load_agent_class(agent: str, builtins: dict[str, str] | None = None) -> type[AutonomousAgent]:

@@ -111,6 +111,12 @@ def test_agent_config_forms(checkpoints, tmp_path):
     for bad in ('{"checkpoint": "x", "colour": 1}', '{"checkpoint": "x", "device": "tpu"}', "{not json"):
         with pytest.raises(AgentError):
             AgentConfig.load(bad, "aim")
+    # found by tests/fuzz: these raised ValueError / TypeError / OverflowError
+    for threads in ('"abc"', "null", "1e400", "2.5", "0", "true"):
+        with pytest.raises(AgentError, match="'threads' must be an integer >= 1"):
+            AgentConfig.load(f'{{"checkpoint": "x", "threads": {threads}}}', "aim")
+    with pytest.raises(AgentError, match="cannot read the agent config"):
+        AgentConfig.load("a" * 5000, "aim")   # the name is too long for the file system: OSError
 
 
 @pytest.mark.parametrize("case", ["missing", "not-a-checkpoint", "other-model"])

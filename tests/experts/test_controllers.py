@@ -68,9 +68,13 @@ def test_config_sources_and_errors(tmp_path):
     cfg = ExpertConfig.load(str(f))
     assert (cfg.sensors, cfg.seed, cfg.steer_noise, cfg.track) == ("none", 3, False, Track.SENSORS)
     assert ExpertConfig.load('{"track": "map"}').track == Track.MAP
-    for bad in ('{"sensors": "lidar"}', '{"colour": 1}', "[1]", "{nope", str(tmp_path / "missing.json")):
+    for bad in ('{"sensors": "lidar"}', '{"colour": 1}', "[1]", "{nope", str(tmp_path / "missing.json"),
+                '{"seed": "abc"}', '{"seed": 1e400}', '{"steer_noise": "false"}'):   # the last three: tests/fuzz
         with pytest.raises(AgentError):
             ExpertConfig.load(bad)
+    f.write_bytes(b"\xff\xfe{")
+    with pytest.raises(AgentError, match="cannot read the expert config"):
+        ExpertConfig.load(str(f))
     with pytest.raises(AgentError):
         AutoPilot('{"sensors": "none", "track": "MAP"}')
 
