@@ -39,10 +39,10 @@ JSON_VALUES = st.recursive(JSON_SCALARS, lambda inner: st.one_of(
 _ATTR = re.compile(r'(\w+)="([^"]*)"')
 
 
-def expect_clear(call):
-    """Run ``call``: it returns, or raises the project's error with a one-line message (nothing else)."""
+def expect_clear(call, *args):
+    """``call(*args)`` returns, or raises the project's error with a one-line message (nothing else)."""
     try:
-        return call()
+        return call(*args)
     except MmfnError as err:
         text = str(err)
         assert text and "\n" not in text, repr(text)

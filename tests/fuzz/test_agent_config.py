@@ -25,7 +25,7 @@ def _configs(seed: dict):
 def _load_both(text: str, path) -> None:
     for conf in (text, str(path)):
         for load in (lambda c: AgentConfig.load(c, "aim"), ExpertConfig.load):
-            out = expect_clear(lambda: load(conf))
+            out = expect_clear(load, conf)
             assert not isinstance(out, Exception) or isinstance(out, AgentError)
 
 
