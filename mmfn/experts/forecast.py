@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mmfn.experts.plan_kernels import lane_walk
 from mmfnsim.world.snapshot import ActorKind, LightState
 
 MAX_YAW_RATE = 0.8          # rad/s, cap on the constant-yaw-rate forecast
@@ -55,14 +56,7 @@ def _lane_forecast(world, rows: np.ndarray, times: np.ndarray):
     room = tm.stop_of_lane[lane0] - s0 - tm.half_len[rows]
     held &= room > -0.5
     dist = np.where(held[:, None], np.minimum(dist, np.maximum(room, 0.0)[:, None]), dist)
-    s = s0[:, None] + dist
-    lane = np.repeat(seq[:, :1], len(times), axis=1)
-    for k in range(1, seq.shape[1]):
-        over = (s > length[:, k - 1:k]) & (seq[:, k:k + 1] >= 0)
-        if not over.any():
-            break
-        s = np.where(over, s - length[:, k - 1:k], s)
-        lane = np.where(over, seq[:, k:k + 1], lane)
+    lane, s = lane_walk(s0, np.ascontiguousarray(dist), np.ascontiguousarray(seq), np.ascontiguousarray(length))
     x, y, _, yaw, _ = net.sample(lane, s)
     # keep the offset of the actor from its lane centre (lane changes, physics) at t = 0
     dx, dy = tm.x[rows] - x[:, 0], tm.y[rows] - y[:, 0]

@@ -206,7 +206,7 @@ class ForecastPilot(ExpertAgent):
             if len(pts) == 0:
                 continue
             b = town.get_waypoints(pts)
-            if not (b.inside.all() and (b.distance < 0.35 * width).all()):
+            if not (b.inside.all() and (b.distance < 0.35 * width).all()) or b.is_junction.any():
                 continue
             out.append((path, s_out + 8.0))
         return out
@@ -244,12 +244,11 @@ class ForecastPilot(ExpertAgent):
         line_limits, light = self._line_limits(snap, ego, ego_s)
         lines = [P.Leader(s, 0.0, 0.0) for s in line_limits]
         leads0 = P.leaders(route, fc, half, ignore)
-        paths, bounds, factors, backs = [], [], [], []
-        for f in FACTORS + (0.0, -1.0):
-            paths.append(base)
-            bounds.append(sorted(leads0 + lines, key=lambda ld: ld.s))
-            factors.append(f)
-            backs.append(None)
+        paths = [base]                                      # distinct paths, their leaders and return arcs
+        bounds = [sorted(leads0 + lines, key=lambda ld: ld.s)]
+        backs: list[float | None] = [None]
+        factors = list(FACTORS + (0.0, -1.0))
+        which = [0] * len(factors)
         blockers = self._static_blockers(leads0, fc, world) if not line_limits else []
         if blockers:
             self.pass_span = (blockers[0].s + ego_s, max(ld.end for ld in blockers) + ego_s)
@@ -258,44 +257,43 @@ class ForecastPilot(ExpertAgent):
         span = [] if self.pass_span is None else \
             self._pass_paths(route, lat0, self.pass_span[0] - ego_s, self.pass_span[1] - ego_s, ego)
         for path, back in span:
-            leads = P.leaders(path, fc, half, ignore)
-            for f in PASS_FACTORS:
-                paths.append(path)
-                bounds.append(leads)
-                factors.append(f)
-                backs.append(back)
+            paths.append(path)
+            bounds.append(P.leaders(path, fc, half, ignore))
+            backs.append(back)
+            factors += PASS_FACTORS
+            which += [len(paths) - 1] * len(PASS_FACTORS)
         creep = self.still >= DEADLOCK_S and light is None and self.stop_monitor.target is None
         if creep:
-            paths.append(base)
-            bounds.append(bounds[0])
-            factors.append(CREEP_SPEED / max(float(self.v_allow[min(self.progress, len(self.v_allow) - 1)]), 0.1))
-            backs.append(None)
-        factors = np.array(factors)
-        roll = P.simulate(v, factors, paths, bounds, TIMES, float(half[0]), self.accel_max, self.brake_max)
-        first, who = P.first_collision(paths, roll, fc, half, ignore)
+            factors.append(100.0 + CREEP_SPEED)
+            which.append(0)
+        which = np.array(which)
+        roll = P.simulate(v, np.array(factors), which, paths, bounds, TIMES, float(half[0]), self.accel_max,
+                          self.brake_max)
+        first, who = P.first_collision(which, paths, roll, fc, half, ignore)
         front = roll.s + float(half[0])
-        line_ok = np.ones(len(paths), bool)
+        line_ok = np.ones(len(which), bool)
         for lim in line_limits:
             line_ok &= front.max(1) <= lim + P.LINE_GAP
-        for k, back in enumerate(backs):
-            if back is not None and first[k] >= len(TIMES):
-                line_ok[k] &= self._oncoming_clear(paths[k], back, roll.s[k], roll.v[k], fc, ignore)
-        offsets = np.array([p.offset for p in paths])
+        for k, q in enumerate(which):
+            if backs[q] is not None and first[k] >= len(TIMES):
+                line_ok[k] &= self._oncoming_clear(paths[q], backs[q], roll.s[k], roll.v[k], fc, ignore)
+        offsets = np.array([paths[q].offset for q in which])
         best = P.choose(roll, first, line_ok, offsets, len(TIMES), self.passing)
         if creep and (best < 0 or roll.s[best, -1] < 0.5):
-            k = len(paths) - 1
+            k = len(which) - 1
             if first[k] > int(CREEP_HORIZON / TIMES[1]) and line_ok[k]:
                 best = k
         if best < 0:
             best = len(FACTORS) + 1                         # full braking
-        self.passing = bool(paths[best].offset)
-        hazards = self._hazards(fc, first, who, bounds[0], roll, light, blockers)
-        return paths[best], roll.v[best], hazards
+        self.passing = bool(offsets[best])
+        hazards = self._hazards(fc, first, who, bounds[0], roll, light, blockers, float(half[0]))
+        return paths[which[best]], roll.v[best], hazards
 
-    def _hazards(self, fc, first, who, leads, roll, light, blockers) -> dict:
-        """Labels in the MMFN expert's keys: the actor that bounds the free-driving proposal."""
-        out = {"vehicle": None, "walker": None, "lane": blockers[0].id if blockers else None,
-               "light": light, "stop": None}
+    def _hazards(self, fc, first, who, leads, roll, light, blockers, half_x: float) -> dict:
+        """Labels in the MMFN expert's keys: the vehicle / walker the free-driving proposal would hit or
+        that bounds it, ``lane`` the prop blocking the ego lane, the light being stopped for."""
+        props = [ld.id for ld in blockers if ld.kind == int(ActorKind.PROP)]
+        out = {"vehicle": None, "walker": None, "lane": props[0] if props else None, "light": light, "stop": None}
         n_t = len(TIMES)
         if first[0] < n_t:
             k = who[0]
@@ -304,7 +302,7 @@ class ForecastPilot(ExpertAgent):
                 out[key] = int(fc.ids[k])
         for ld in leads:
             if ld.id >= 0 and ld.kind != int(ActorKind.PROP) and out["vehicle"] is None and \
-                    ld.s < 2.0 * P.IDM_GAP + roll.v[0, 0] * (P.IDM_HEADWAY + 1.0):
+                    ld.s - half_x < ld.gap + 2.0 + roll.v[0, 0] * (P.IDM_HEADWAY + 1.0):
                 out["walker" if ld.kind == int(ActorKind.WALKER) else "vehicle"] = ld.id
                 break
         return out

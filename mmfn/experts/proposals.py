@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mmfn.experts import plan_kernels as K
 from mmfn.experts.forecast import Forecast
 from mmfnsim.world.snapshot import ActorKind
 
@@ -26,6 +27,7 @@ MARGIN_FRONT = (0.4, 0.3)  # m + s * v: ahead of the ego's front bumper
 MARGIN_SIDE = (0.2, 0.03)  # m + s * v: on either side
 WALKER_SIDE = 0.5          # m, more on either side for walkers
 PASS_PENALTY = 8.0         # m of progress a pass must gain over staying in the lane
+MAX_LEADERS = 4            # nearest leaders that bound a path's IDM
 
 
 @dataclass(frozen=True)
@@ -131,86 +133,41 @@ class Rollout:
     a: np.ndarray            # (P, T)
 
 
-def simulate(v0: float, factors: np.ndarray, paths: list[Path], bounds: list[list[Leader]], times: np.ndarray,
-             ego_half_x: float, accel_max: float, brake_max: float) -> Rollout:
-    """IDM profiles (desired speed = factor x the path's allowed speed); factor 0 = a comfortable
-    stop, factor < 0 = full braking.  Accelerations are clipped to the ego's limits."""
-    n_p, n_t = len(paths), len(times)
-    dt = np.diff(times)
-    s = np.zeros((n_p, n_t))
-    v = np.zeros((n_p, n_t))
-    a = np.zeros((n_p, n_t))
-    v[:, 0] = max(v0, 0.0)
-    root = 2.0 * np.sqrt(IDM_ACCEL * IDM_DECEL)
-    for p, (path, lead) in enumerate(zip(paths, bounds)):
-        f = float(factors[p])
-        for k in range(n_t - 1):
-            vk, sk = v[p, k], s[p, k]
-            if f < 0:
-                acc = -brake_max
-            elif f == 0:
-                acc = -IDM_DECEL
-            else:
-                want = max(f * float(np.interp(sk, path.s, path.v_allow)), 0.5)
-                acc = IDM_ACCEL * (1.0 - (vk / want) ** 4)
-                for ld in lead[:3]:
-                    gap = max(ld.s + ld.v * times[k] - (sk + ego_half_x), 0.05)
-                    star = ld.gap + max(0.0, vk * IDM_HEADWAY + vk * (vk - ld.v) / root)
-                    acc = min(acc, IDM_ACCEL * (1.0 - (vk / want) ** 4 - (star / gap) ** 2))
-            acc = min(max(acc, -brake_max), min(IDM_ACCEL, accel_max))
-            nv = max(vk + acc * dt[k], 0.0)
-            a[p, k] = (nv - vk) / dt[k]
-            v[p, k + 1] = nv
-            s[p, k + 1] = sk + 0.5 * (vk + nv) * dt[k]
-        a[p, -1] = a[p, -2] if n_t > 1 else 0.0
+def _stacked(paths: list[Path]):
+    """(xy, yaw, allowed speed) of the paths as (Q, M, ...) arrays for the kernels."""
+    return tuple(np.ascontiguousarray(np.stack([getattr(p, key) for p in paths])) for key in ("xy", "yaw", "v_allow"))
+
+
+def simulate(v0: float, factors: np.ndarray, which: np.ndarray, paths: list[Path], bounds: list[list[Leader]],
+             times: np.ndarray, ego_half_x: float, accel_max: float, brake_max: float) -> Rollout:
+    """IDM profiles of proposals on ``paths[which[p]]`` (desired speed = factor x the path's allowed
+    speed; factor 0 = a comfortable stop, < 0 = full braking, > 50: ``factor - 100`` m/s), each path
+    bounded by its nearest ``MAX_LEADERS`` leaders; accelerations clipped to the ego's limits."""
+    xy, yaw, va = _stacked(paths)
+    lead = np.zeros((len(paths), MAX_LEADERS, 3))
+    n_lead = np.zeros(len(paths), np.int64)
+    for q, lds in enumerate(bounds):
+        for j, ld in enumerate(lds[:MAX_LEADERS]):
+            lead[q, j] = (ld.s, ld.v, ld.gap)
+        n_lead[q] = min(len(lds), MAX_LEADERS)
+    s, v, a = K.rollouts(float(v0), np.asarray(factors, float), np.asarray(which, np.int64), paths[0].s, xy, yaw,
+                         va, lead, n_lead, np.asarray(times, float), float(ego_half_x), 0.0, float(accel_max),
+                         float(brake_max), np.array([IDM_ACCEL, IDM_DECEL, IDM_HEADWAY]))
     return Rollout(s, v, a)
 
 
-def _overlap(c1, y1, h1, c2, y2, h2) -> np.ndarray:
-    """Separating-axis test of oriented rectangles, broadcast over leading axes (c: (..., 2), h: (..., 2))."""
-    d = c2 - c1
-    u1 = np.stack([np.cos(y1), np.sin(y1)], -1)
-    v1 = np.stack([-np.sin(y1), np.cos(y1)], -1)
-    u2 = np.stack([np.cos(y2), np.sin(y2)], -1)
-    v2 = np.stack([-np.sin(y2), np.cos(y2)], -1)
-    sep = np.zeros(np.broadcast(d[..., 0], u2[..., 0], h1[..., 0], h2[..., 0]).shape, bool)
-    for ax in (u1, v1, u2, v2):
-        r1 = h1[..., 0] * np.abs((u1 * ax).sum(-1)) + h1[..., 1] * np.abs((v1 * ax).sum(-1))
-        r2 = h2[..., 0] * np.abs((u2 * ax).sum(-1)) + h2[..., 1] * np.abs((v2 * ax).sum(-1))
-        sep |= np.abs((d * ax).sum(-1)) > r1 + r2
-    return ~sep
-
-
-def first_collision(paths: list[Path], roll: Rollout, fc: Forecast, ego_half: np.ndarray, ignore: np.ndarray):
-    """(time index of the first overlap per proposal (T = none), the actor index it overlaps (-1))."""
-    n_p, n_t = roll.s.shape
+def first_collision(which: np.ndarray, paths: list[Path], roll: Rollout, fc: Forecast, ego_half: np.ndarray,
+                    ignore: np.ndarray):
+    """(time index of the first overlap per proposal (T = none), the forecast actor index it overlaps (-1))."""
     keep = np.flatnonzero(~ignore)
-    if not len(keep):
-        return np.full(n_p, n_t), np.full(n_p, -1)
-    x = np.empty((n_p, n_t))
-    y = np.empty((n_p, n_t))
-    yaw = np.empty((n_p, n_t))
-    for p, path in enumerate(paths):
-        x[p], y[p], yaw[p] = path.at(roll.s[p])
-    v = roll.v
-    front = MARGIN_FRONT[0] + MARGIN_FRONT[1] * v
-    side = MARGIN_SIDE[0] + MARGIN_SIDE[1] * v
-    c, sn = np.cos(yaw), np.sin(yaw)
-    cx, cy = x + 0.5 * front * c, y + 0.5 * front * sn
-    hx = ego_half[0] + 0.5 * front
-    hy = ego_half[1] + side
+    xy, yaw, _ = _stacked(paths)
     walker = fc.kinds[keep] == int(ActorKind.WALKER)
-    ah = fc.half[keep] + np.where(walker, WALKER_SIDE, 0.0)[:, None] * np.array([1.0, 1.0])
-    c1 = np.stack([cx, cy], -1)[:, :, None, :]                       # (P, T, 1, 2)
-    h1 = np.stack([hx, np.broadcast_to(hy, hx.shape)], -1)[:, :, None, :]
-    c2 = np.transpose(fc.xy[keep], (1, 0, 2))[None]                   # (1, T, N, 2)
-    y2 = fc.yaw[keep].T[None]                                         # (1, T, N)
-    hit = _overlap(c1, yaw[:, :, None], h1, c2, y2, ah[None, None])   # (P, T, N)
-    hit[:, 0] = False                                                 # contact now is not a forecast
-    any_t = hit.any(-1)
-    first = np.where(any_t.any(1), np.argmax(any_t, 1), n_t)
-    who = np.array([keep[np.argmax(hit[p, first[p]])] if first[p] < n_t else -1 for p in range(n_p)])
-    return first, who
+    half = np.ascontiguousarray(fc.half[keep] + np.where(walker, WALKER_SIDE, 0.0)[:, None])
+    margin = np.array([*MARGIN_FRONT, *MARGIN_SIDE])
+    first, who = K.first_overlap(np.asarray(which, np.int64), roll.s, roll.v, paths[0].s, xy, yaw,
+                                 float(ego_half[0]), float(ego_half[1]), margin,
+                                 np.ascontiguousarray(fc.xy[keep]), np.ascontiguousarray(fc.yaw[keep]), half)
+    return first, np.where(who >= 0, keep[np.maximum(who, 0)] if len(keep) else -1, -1)
 
 
 def choose(roll: Rollout, first: np.ndarray, line_ok: np.ndarray, offsets: np.ndarray, n_t: int,

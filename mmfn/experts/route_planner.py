@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+WINDOW = 128        # nodes looked at first (widened until one lies beyond max_distance)
+
 
 class RoutePlanner:
     """Pops the route up to the farthest node within ``min_distance`` (looking ``max_distance`` ahead).
@@ -47,10 +49,15 @@ class RoutePlanner:
     def run_step(self, pos):
         if len(self) == 1:
             return self.node(0)
-        p = self.positions[self.first:]
-        seg = np.linalg.norm(np.diff(p, axis=0), axis=1)           # seg[i-1] = |route[i] - route[i-1]|
-        cum_before = np.r_[0.0, np.cumsum(seg)][:-1]                # cum when node i is visited
-        visited = cum_before <= self.max_distance                   # the loop breaks once cum > max
+        window = WINDOW
+        while True:     # the nodes up to the first one beyond max_distance (the same sums as the whole route)
+            p = self.positions[self.first:self.first + window]
+            seg = np.linalg.norm(np.diff(p, axis=0), axis=1)       # seg[i-1] = |route[i] - route[i-1]|
+            cum_before = np.r_[0.0, np.cumsum(seg)][:-1]            # cum when node i is visited
+            visited = cum_before <= self.max_distance               # the loop breaks once cum > max
+            if not visited.all() or len(p) == len(self):
+                break
+            window *= 4
         n = int(np.argmin(visited)) if not visited.all() else len(visited)
         d = np.linalg.norm(p[1:1 + n] - np.asarray(pos, float)[:2], axis=1)
         ok = d <= self.min_distance
