@@ -6,23 +6,60 @@ cost no JSON parsing per frame) and walks the folder once for the sizes on disk.
 
 from __future__ import annotations
 
+import json
+import math
 import os
 from collections import Counter
 from pathlib import Path
 
-from mmfn.data.dataset_index import ROUTE_FILE, read_index
+from mmfn.data.dataset_index import INDEX, ROUTE_FILE, read_index
 from mmfn.data.formats import FOLDERS
+from mmfnsim.errors import DatasetError
 
 __all__ = ["dataset_stats", "format_stats"]
 
 DT = 0.05
 
 
-def _route_files(root: Path) -> list[Path]:
-    index = read_index(root)
-    if index is not None:
-        return [root / r["folder"] / ROUTE_FILE for r in index.get("routes", [])]
-    return sorted(root.glob(f"**/{ROUTE_FILE}"))
+def _route_files(root: Path, index: dict | None) -> list[Path]:
+    if index is None:
+        return sorted(root.glob(f"**/{ROUTE_FILE}"))
+    routes = index.get("routes", [])
+    if not isinstance(routes, list) or not all(isinstance(r, dict) and isinstance(r.get("folder"), str)
+                                               for r in routes):
+        raise DatasetError("malformed index: 'routes' must be a list of objects with a 'folder'",
+                           file=str(root / INDEX))
+    return [root / r["folder"] / ROUTE_FILE for r in routes]
+
+
+def _count(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
+
+
+def _number(value) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _summary(path: Path) -> dict | None:
+    """A route.json with the fields the statistics read, checked; None when unreadable (half-written)."""
+    try:
+        r = json.loads(path.read_text())
+    except (OSError, ValueError):   # ValueError: invalid JSON or not UTF-8
+        return None
+    st = r.get("stats", {}) if isinstance(r, dict) else None
+    problem = None
+    if not isinstance(r, dict) or not isinstance(st, dict):
+        problem = "not a JSON object with a 'stats' object"
+    elif not isinstance(r.get("town"), str) or not _count(r.get("frames")) or not _count(r.get("ticks")):
+        problem = "'town' must be a string, 'frames' and 'ticks' counts"
+    elif not all(_number(st.get(k, 0)) for k in ("distance_m", "brake_frames", "speed_sum")):
+        problem = "stats 'distance_m', 'brake_frames', 'speed_sum' must be numbers"
+    elif not all(isinstance(st.get(k, {}), dict) and all(_number(v) for v in st.get(k, {}).values())
+                 for k in ("commands", "hazards", "weathers")):
+        problem = "stats 'commands', 'hazards', 'weathers' must map names to numbers"
+    if problem:
+        raise DatasetError(f"malformed route summary: {problem}", file=str(path))
+    return r
 
 
 def _disk(root: Path) -> tuple[int, Counter, int]:
@@ -44,13 +81,13 @@ def _disk(root: Path) -> tuple[int, Counter, int]:
 
 
 def dataset_stats(root: str | Path) -> dict:
-    import json
-
+    """The statistics of a dataset folder; raises :class:`DatasetError` on a malformed index or route.json."""
     root = Path(root)
     if not root.is_dir():
-        from mmfn.data.collector import CollectError
-
-        raise CollectError("dataset folder not found", file=str(root))
+        raise DatasetError("dataset folder not found", file=str(root))
+    index = read_index(root)
+    if index is not None and not isinstance(index, dict):
+        raise DatasetError("malformed index: not a JSON object", file=str(root / INDEX))
     towns: dict[str, dict] = {}
     commands: Counter = Counter()
     hazards: Counter = Counter()
@@ -59,10 +96,9 @@ def dataset_stats(root: str | Path) -> dict:
     brake = 0
     speed_sum = 0.0
     routes = 0
-    for path in _route_files(root):
-        try:
-            r = json.loads(path.read_text())
-        except (OSError, json.JSONDecodeError):
+    for path in _route_files(root, index):
+        r = _summary(path)
+        if r is None:
             continue
         routes += 1
         st = r.get("stats", {})
@@ -80,7 +116,7 @@ def dataset_stats(root: str | Path) -> dict:
     frames = sum(t["frames"] for t in towns.values())
     total, kinds, files = _disk(root)
     per = (lambda v: v / frames) if frames else (lambda v: 0.0)
-    index = read_index(root) or {}
+    index = index or {}
     return {
         "root": str(root), "expert": index.get("expert"), "seed": index.get("seed"),
         "complete": index.get("complete"), "routes": routes, "frames": frames,

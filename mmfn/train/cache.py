@@ -23,6 +23,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import shutil
 import time
 from dataclasses import dataclass
@@ -42,6 +43,7 @@ __all__ = ["CACHED_INPUTS", "CACHE_DIR", "CACHE_FORMAT", "LABELS", "DatasetFolde
            "cache_key", "get_cache", "open_dataset", "sample_frames"]
 
 CACHE_DIR = ".cache"
+_MEASUREMENT = re.compile(r"(\d+)\.json", re.ASCII)
 CACHE_FORMAT = "mmfn-cache/1"
 TABLE = "cache.json"
 #: inputs stored per sample (``radar_adj`` is computed from ``radar`` when a batch is read)
@@ -104,11 +106,25 @@ def open_dataset(path: str | Path) -> DatasetFolder:
     try:
         routes = tuple(Route(str(r["key"]), str(r["folder"]), str(r["town"]), int(r["frames"]))
                        for r in index.get("routes", ()) if (p / r["folder"] / ROUTE_FILE).is_file())
-    except (KeyError, TypeError, ValueError) as err:
+    except (KeyError, TypeError, ValueError, OverflowError) as err:   # OverflowError: "frames": 1e400
         raise DatasetError(f"malformed route entry ({type(err).__name__}: {err})", file=str(p / INDEX)) from None
     if not routes:
         raise DatasetError("no finished route in the dataset", file=str(p))
+    for route in routes:   # the cache walks frames 1..frames: a corrupt count must not make that endless
+        last = _last_frame(p / route.folder)
+        if not 0 <= route.frames <= last:
+            raise DatasetError(f"route {route.key}: the index says {route.frames} frames, but its measurements/ "
+                               f"ends at frame {last}", file=str(p / INDEX))
     return DatasetFolder(p, data, routes)
+
+
+def _last_frame(route_dir: Path) -> int:
+    """The highest frame number among a route's measurement files (0 when it has none)."""
+    try:
+        names = os.listdir(route_dir / "measurements")
+    except OSError:
+        return 0
+    return max((int(m.group(1)) for m in map(_MEASUREMENT.fullmatch, names) if m), default=0)
 
 
 def sample_frames(frames: int) -> range:
