@@ -22,6 +22,7 @@ import contextlib
 import os
 import queue as queue_mod
 import signal
+import threading
 import time
 from collections.abc import Callable, Hashable, Iterator, Sequence
 from dataclasses import dataclass
@@ -200,12 +201,22 @@ def _connect(ray, backend: Backend, workers: int) -> bool:
     kwargs: dict = {"include_dashboard": False, "logging_level": "WARNING"}
     if backend.ray_address is None:
         kwargs["num_cpus"] = max(workers, os.cpu_count() or 1)
+    main = threading.current_thread() is threading.main_thread()
+    handler = signal.getsignal(signal.SIGTERM)
     try:
         ray.init(address=backend.ray_address, **kwargs)
     except (ConnectionError, RuntimeError, ValueError) as err:
         where = backend.ray_address or "a local instance"
         raise BackendError(f"cannot start or reach Ray ({where}): {err}".splitlines()[0],
                            hint="start the head with 'ray start --head', then --ray-address HOST:PORT") from None
+    except SystemExit as err:                     # SIGTERM while Ray was starting (its handler: sys.exit)
+        ray.shutdown()
+        if err.code == signal.SIGTERM:
+            raise KeyboardInterrupt(f"signal {err.code}") from None
+        raise
+    finally:
+        if main and callable(handler):
+            signal.signal(signal.SIGTERM, handler)    # ray.init replaces it with sys.exit(15)
     return True
 
 

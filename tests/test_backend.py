@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import signal
+import subprocess
 import sys
 import threading
 import time
@@ -124,6 +125,32 @@ def test_collection_bytes_equal_on_ray(ray_instance, routes, tmp_path):
                 echo=lambda s: None, show_progress=False)
     assert files(here) == files(there) and len(files(here)) == 2 * (2 + 6 * 2)
     assert {k: v for k, v in a.items() if k != "code_version"} == {k: v for k, v in b.items() if k != "code_version"}
+
+
+def test_sigterm_stops_a_ray_run_and_resume_completes_it(routes, local_run, tmp_path):
+    """Ray replaces the SIGTERM handler in ray.init; the driver still stops with exit 130 and its message."""
+    conf = tmp_path / "agent.json"
+    conf.write_text(json.dumps({"mode": "follow"}))
+    checkpoint = tmp_path / "run.json"
+    cmd = [sys.executable, "-m", "mmfn.cli", "--routes", str(routes), "--agent", AGENT, "--agent-config", str(conf),
+           "--checkpoint", str(checkpoint), "--no-traffic", "--quiet", "--scenarios", "none", "--repetitions", "2",
+           "--backend", "ray", "--workers", "2"]
+    proc = subprocess.Popen(cmd, cwd=Path(__file__).parents[1], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 180
+    while time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.1)
+        if checkpoint.exists() and read_checkpoint(checkpoint).records:
+            break
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(60) == 130
+    assert "interrupted: finished routes are kept" in proc.stderr.read().decode()
+    proc.stderr.close()
+    kept = comparable(checkpoint)
+    assert 1 <= len(kept) < 6 and all(r in comparable(local_run) for r in kept)
+    cfg = EvalConfig(routes=str(routes), agent=AGENT, checkpoint=str(checkpoint), repetitions=2, resume=True,
+                     options=RunOptions(traffic=False, agent_config=str(conf), track=Track.SENSORS))
+    evaluate(cfg, echo=lambda *_: None, show_progress=False)
+    assert comparable(checkpoint) == comparable(local_run)
 
 
 def test_without_ray_one_line_and_exit_2(monkeypatch, routes):
