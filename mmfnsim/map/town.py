@@ -615,6 +615,13 @@ def build_town(text: str, path: str) -> tuple[dict[str, np.ndarray], dict]:
 
 def resolve_town_path(town: str | Path, maps_dir: str | Path | None = None) -> Path:
     """A path to an ``.xodr`` file from a path, a name in ``maps_dir``, or a shipped town name."""
+    try:
+        return _resolve_town_path(town, maps_dir)
+    except OSError as err:   # e.g. a town name longer than a file name may be
+        raise MapError(f"unknown town {str(town)[:40]!r}...: {err.strerror or err}") from None
+
+
+def _resolve_town_path(town: str | Path, maps_dir: str | Path | None) -> Path:
     candidate = Path(town)
     if candidate.suffix.lower() == ".xodr" or candidate.exists():
         if not candidate.exists():

@@ -70,3 +70,11 @@ def test_a_waypoint_with_a_bad_number_is_named(tmp_path):
     res = CliRunner().invoke(eval_main, ["--routes", str(routes), "--agent", "expert-auto", "--checkpoint",
                                          str(tmp_path / "r.json"), "--scenarios", "none", "--quiet"])
     _error(res, f"{routes}:3:", "attribute x='abc' is not a finite number")
+
+
+def test_a_town_name_too_long_for_a_file_name(tmp_path):   # OSError from Path.exists()
+    routes = tmp_path / "routes.xml"
+    write_routes(routes, [RouteConfig("0", "x" * 5000, np.array([[0.0, 0.0, 0.0], [10.0, 0.0, 0.0]]))])
+    res = CliRunner().invoke(eval_main, ["--routes", str(routes), "--agent", "expert-auto", "--checkpoint",
+                                         str(tmp_path / "r.json"), "--scenarios", "none", "--quiet"])
+    _error(res, "unknown town 'xxxx", "File name too long")
