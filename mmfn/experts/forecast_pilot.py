@@ -41,13 +41,17 @@ PASS_FACTORS = (1.0, 0.5)
 MAX_SPEED = 12.0                   # m/s
 LIMIT_FACTOR = 0.8                 # of the lane speed limit
 LATERAL_ACCEL = 2.0                # m/s2 in curves
+CURVE_BASE = 4                     # route nodes either side of the curvature estimate
 PASS_SPEED = 6.0                   # m/s while out of the lane
 PATH_LENGTH = 90                   # route nodes (1 m) ahead
-PARKED_S = 3.0                     # s a non-traffic vehicle stands before it counts as an obstacle to pass
+PARKED_S = 15.0                    # s a non-traffic vehicle stands before it counts as an obstacle to pass
+QUEUE_GAP = 25.0                   # m: a standing car with a vehicle this close ahead of it is queuing
 BLOCK_AHEAD = 40.0                 # m, static obstacles this close are passed
 BLOCK_GAP = 10.0                   # m, static obstacles closer to each other are passed at once
 PASS_CLEARANCE = 2.0               # s an oncoming actor must arrive after the ego is back in its lane
 LIGHT_DECEL = 5.0                  # m/s2: a light that is not green is stopped for when this suffices
+YELLOW_TRUST = 2.0                 # s of yellow the ego counts on to clear the line
+TAIL_GAP = 0.05                    # m the tail keeps from the line when it stops across it
 SPEED_DELTA, MAX_THROTTLE = 0.8, 0.8
 BRAKE_ABOVE = 0.5                  # m/s over the target speed: brake
 LOOKAHEAD = (4.0, 0.3)             # steering target on the path: m + s * v
@@ -66,9 +70,14 @@ def allowed_speed(route_xy: np.ndarray, limits: np.ndarray) -> np.ndarray:
     seg = np.diff(route_xy, axis=0)
     ds = np.maximum(np.hypot(seg[:, 0], seg[:, 1]), 1e-3)
     yaw = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
-    yaw = np.r_[yaw, yaw[-1:]] if len(yaw) else np.zeros(1)
-    kappa = np.abs(np.gradient(yaw, np.r_[0.0, np.cumsum(ds)])) if len(yaw) > 1 else np.zeros(len(yaw))
-    kappa = np.convolve(kappa, np.ones(5) / 5, mode="same")
+    s = np.r_[0.0, np.cumsum(ds)][:len(yaw)] if len(yaw) else np.zeros(0)
+    # heading change over +- CURVE_BASE nodes (lane joints put kinks into the 1 m route)
+    n = len(yaw)
+    kappa = np.zeros(len(route_xy))
+    if n > 1:
+        lo = np.clip(np.arange(len(route_xy)) - CURVE_BASE, 0, n - 1)
+        hi = np.clip(np.arange(len(route_xy)) + CURVE_BASE, 0, n - 1)
+        kappa = np.abs(yaw[hi] - yaw[lo]) / np.maximum(s[hi] - s[lo], 1.0)
     cap = np.minimum(np.minimum(LIMIT_FACTOR * limits, MAX_SPEED), np.sqrt(LATERAL_ACCEL / np.maximum(kappa, 1e-6)))
     out = cap.copy()
     for i in range(len(out) - 2, -1, -1):
@@ -140,13 +149,18 @@ class ForecastPilot(ExpertAgent):
         self.progress = lo + int(np.argmin(d))
 
     def _line_limits(self, snap, ego, ego_s: float) -> tuple[list[float], int | None]:
-        """Front-bumper arc limits (path frame) of the stop lines ahead whose light is not green."""
+        """Front-bumper arc limits (path frame) at the stop lines ahead whose light is not green.
+
+        Stop before the line when ``LIGHT_DECEL`` suffices; else, on red (or on yellow when the tail
+        would not clear the line within ``YELLOW_TRUST``), stop before the tail reaches the line (the
+        red-light criterion tests the tail) when full braking still can; else drive on.
+        """
         ex = float(ego.extent[0])
         v = max(ego.forward_speed, 0.0)
         limits, light = [], None
         for s_route, lid in self.route_lines:
             s_line = s_route - ego_s
-            if s_line < -0.8 * ex or s_line > 60.0:        # tail past the line, or far away
+            if s_line < -0.8 * ex or s_line > 60.0:        # the tail is at or past the line, or far away
                 continue
             state = snap.light_state(lid)
             if state not in (LightState.RED, LightState.YELLOW):
@@ -155,11 +169,12 @@ class ForecastPilot(ExpertAgent):
             if room > 0 and v * v <= 2.0 * LIGHT_DECEL * room + 0.25:
                 limits.append(s_line - P.LINE_GAP)          # stop before the line
                 light = lid
-            elif state == LightState.RED:
-                hold = s_line + 0.8 * ex - 0.5 - 0.0        # keep the tail (criterion's test) behind it
-                if hold > 0 and v * v <= 2.0 * self.brake_max * hold:
-                    limits.append(hold + ex)
-                    light = lid
+                continue
+            hold = s_line + 0.8 * ex - TAIL_GAP             # the ego centre that keeps the tail behind it
+            must = state == LightState.RED or (s_line + ex + 1.0) / max(v, 0.1) > YELLOW_TRUST
+            if must and hold > 0 and v * v <= 2.0 * self.brake_max * hold:
+                limits.append(hold + ex)
+                light = lid
         return limits, light
 
     def _ignored(self, fc, ego) -> np.ndarray:
@@ -178,6 +193,9 @@ class ForecastPilot(ExpertAgent):
             return ld.kind == int(ActorKind.PROP) or (ld.kind == int(ActorKind.VEHICLE) and ld.id not in tm_ids
                                                        and self.standing.get(ld.id, 0.0) >= PARKED_S)
         if not leads or leads[0].s > BLOCK_AHEAD or not static(leads[0]):
+            return []
+        if leads[0].kind == int(ActorKind.VEHICLE) and any(   # a standing car with traffic ahead queues
+                ld.kind == int(ActorKind.VEHICLE) and ld.s - leads[0].end < QUEUE_GAP for ld in leads[1:]):
             return []
         out = [leads[0]]
         for ld in leads[1:]:
@@ -234,13 +252,13 @@ class ForecastPilot(ExpertAgent):
         route = P.route_path(self.route_xy, self.v_allow, start, ego.pos[:2], PATH_LENGTH)
         ego_s = float(self.route_s[start] - route.s[0])
         lat0 = float(route.project(ego.pos[None, :2])[1][0])
-        base = P.shifted(route, lat0, 0.0, 0.0, max(8.0, 1.5 * v))       # back into the lane
         fc = forecast(world, snap, self.privileged.ego_id, ego.pos[:2], 40.0 + 5.0 * v, TIMES)
         for aid, sp, kind in zip(fc.ids, fc.speed, fc.kinds):
             if kind == int(ActorKind.VEHICLE):
                 self.standing[int(aid)] = self.standing.get(int(aid), 0.0) + PLAN_EVERY * 0.05 if sp < 0.2 else 0.0
         ignore = self._ignored(fc, ego)
         half = np.asarray(ego.extent[:2], float)
+        base = P.cautious(P.shifted(route, lat0, 0.0, 0.0, max(8.0, 1.5 * v)), fc, float(half[0]), ignore)
         line_limits, light = self._line_limits(snap, ego, ego_s)
         lines = [P.Leader(s, 0.0, 0.0) for s in line_limits]
         leads0 = P.leaders(route, fc, half, ignore)
@@ -257,6 +275,7 @@ class ForecastPilot(ExpertAgent):
         span = [] if self.pass_span is None else \
             self._pass_paths(route, lat0, self.pass_span[0] - ego_s, self.pass_span[1] - ego_s, ego)
         for path, back in span:
+            path = P.cautious(path, fc, float(half[0]), ignore)
             paths.append(path)
             bounds.append(P.leaders(path, fc, half, ignore))
             backs.append(back)
@@ -273,7 +292,7 @@ class ForecastPilot(ExpertAgent):
         front = roll.s + float(half[0])
         line_ok = np.ones(len(which), bool)
         for lim in line_limits:
-            line_ok &= front.max(1) <= lim + P.LINE_GAP
+            line_ok &= front.max(1) <= lim + TAIL_GAP
         for k, q in enumerate(which):
             if backs[q] is not None and first[k] >= len(TIMES):
                 line_ok[k] &= self._oncoming_clear(paths[q], backs[q], roll.s[k], roll.v[k], fc, ignore)

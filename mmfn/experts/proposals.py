@@ -28,6 +28,9 @@ MARGIN_SIDE = (0.2, 0.03)  # m + s * v: on either side
 WALKER_SIDE = 0.5          # m, more on either side for walkers
 PASS_PENALTY = 8.0         # m of progress a pass must gain over staying in the lane
 MAX_LEADERS = 4            # nearest leaders that bound a path's IDM
+CAUTION_LAT = 6.0          # m from the path: walkers standing or heading for it are watched
+CAUTION_SPEED = 4.0        # m/s past such a walker
+CAUTION_DECEL = 5.0        # m/s2 the ego can stop with before such a walker
 
 
 @dataclass(frozen=True)
@@ -88,6 +91,26 @@ def shifted(path: Path, start: float, offset: float, s_in: float, ramp_in: float
     seg = np.diff(xy, axis=0)
     yaw = np.arctan2(seg[:, 1], seg[:, 0])
     return Path(xy, np.r_[yaw, yaw[-1]], path.s, path.v_allow, offset)
+
+
+def cautious(path: Path, fc: Forecast, ego_half_x: float, ignore: np.ndarray) -> Path:
+    """``path`` with its allowed speed capped near walkers that stand by it or head for it: the ego can
+    stop before a walker's arc with ``CAUTION_DECEL``, and passes it at ``CAUTION_SPEED`` at most."""
+    w = np.flatnonzero(~ignore & (fc.kinds == int(ActorKind.WALKER)))
+    if not len(w):
+        return path
+    s, lat, _ = path.project(fc.xy[w, 0])
+    _, lat1, _ = path.project(fc.xy[w, 1])
+    toward = (np.abs(lat1) < np.abs(lat) - 0.05) | (fc.speed[w] < 0.5)
+    near = toward & (s > 0) & (s < path.s[-1]) & (np.abs(lat) < CAUTION_LAT)
+    if not near.any():
+        return path
+    cap = path.v_allow.copy()
+    for sw in s[near]:
+        room = np.maximum(sw - path.s - ego_half_x - 1.0, 0.0)
+        slow = np.maximum(CAUTION_SPEED, np.sqrt(2.0 * CAUTION_DECEL * room))
+        cap = np.where(path.s < sw, np.minimum(cap, slow), cap)
+    return Path(path.xy, path.yaw, path.s, cap, path.offset)
 
 
 @dataclass(frozen=True)
