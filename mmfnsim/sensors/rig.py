@@ -119,7 +119,7 @@ class SensorRig:
             elif s.type == S.SPEEDOMETER:
                 data = speedometer_reading(snapshot, row)
             elif s.type == S.OPENDRIVE:
-                every = max(1, int(round(1.0 / (s.reading_frequency * self.dt))))
+                every = max(1, round(min(1.0 / (s.reading_frequency * self.dt), 2 ** 62)))   # 1e-310 Hz: once
                 if self._steps % every:
                     continue
                 data = {"opendrive": self.xodr}

@@ -133,6 +133,8 @@ def validate_rig(sensors, track="SENSORS") -> list[SensorSpec]:
     track_name = str(getattr(track, "name", track)).upper()
     if track_name not in ("SENSORS", "MAP"):
         raise SensorError(f"unknown track {track!r}", hint="use 'SENSORS' or 'MAP'")
+    if not isinstance(sensors, list | tuple):
+        raise SensorError(f"sensors() must return a list of sensor dicts, got {type(sensors).__name__}")
     specs = [s if isinstance(s, SensorSpec) else SensorSpec.from_dict(s) for s in sensors]
     for s in specs:
         if track_name == "SENSORS" and s.type == OPENDRIVE:

@@ -66,6 +66,8 @@ def test_opendrive_on_the_map_track_only_at_its_frequency():
     assert rig.step(snap(11)).get("hd") is None
     with pytest.raises(SensorError, match="xodr"):
         SensorRig(sensors, SCENE, track="MAP")
+    once = SensorRig([dict(sensors[0], reading_frequency=1e-310)], SCENE, xodr="<OpenDRIVE/>", track="MAP")
+    assert ["hd" in once.step(snap(f)) for f in range(3)] == [True, False, False]   # was an OverflowError
 
 
 def test_weather_and_errors():

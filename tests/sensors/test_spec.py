@@ -35,6 +35,12 @@ def test_from_dict_errors(bad):
         SensorSpec.from_dict(bad)
 
 
+@pytest.mark.parametrize("bad", [None, "rgb", 3, {"type": "sensor.camera.rgb", "id": "c"}])
+def test_the_rig_must_be_a_list(bad):   # found by tests/fuzz: None gave a TypeError
+    with pytest.raises(SensorError):
+        validate_rig(bad)
+
+
 def test_mmfn_rig_is_valid_on_both_tracks():
     assert len(validate_rig(MMFN_SENSORS, "SENSORS")) == 7
     rig = MMFN_SENSORS + [{"type": "sensor.opendrive_map", "id": "hd", "reading_frequency": 1}]
