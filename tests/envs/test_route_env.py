@@ -170,6 +170,19 @@ def test_standing_still_is_truncated_at_the_route_timeout():
         env.step(np.zeros(3, np.float32))
 
 
+def test_driving_straight_through_a_turn_is_terminated_as_a_deviation():
+    env = make(route_id="0", **QUIET)                       # a right turn at a junction
+    env.reset(seed=0)
+    rewards, terminated, truncated = [], False, False
+    while not (terminated or truncated):
+        _, reward, terminated, truncated, info = env.step(THROTTLE)
+        rewards.append(reward)
+    assert terminated and not truncated and info["ended_by"] == ["route_dev"]
+    assert info["record"]["status"] == "Failed - Agent deviated from the route"
+    assert min(rewards) >= 0.0                              # a deviation costs the progress it loses, no penalty
+    assert sum(rewards) == pytest.approx(info["rc"] / 100 * env.route_length)
+
+
 def test_waypoints_drive_forward():
     env = make(obs="state", action="waypoints", **QUIET)
     env.reset(seed=0)
