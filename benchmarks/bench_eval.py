@@ -71,7 +71,9 @@ def run_learned(args, out: Path) -> None:
               "wall_per_game_s": round(wall / game, 4), "route_follower_rig_wall_per_game_s":
               round(base["mmfn_rig_s"] / base["game_s"], 4), "ratio_to_route_follower_rig": round(ratio, 3),
               "load_average": os.getloadavg(), "statuses": [r.status for r in records]}
-    (ROOT / "benchmarks" / "results" / f"bench_eval_{args.learned}{'' if backend == 'torch' else '_' + backend}.json").write_text(json.dumps(result, indent=2))
+    suffix = "" if backend == "torch" else f"_{backend}"
+    out_file = ROOT / "benchmarks" / "results" / f"bench_eval_{args.learned}{suffix}.json"
+    out_file.write_text(json.dumps(result, indent=2))
     print(json.dumps(result) if args.json else
           f"{args.learned}: {wall:.0f} s wall for {game:.0f} s of game time ({game / wall:.1f}x real time), "
           f"{ratio:.2f}x the route follower's wall time per game second with the rig")
