@@ -200,7 +200,7 @@ def forget_carla():
     sys.modules.pop("carla", None)
 
 
-def test_a_real_carla_is_not_shadowed(tmp_path, monkeypatch, forget_carla):
+def test_a_real_carla_is_not_shadowed(tmp_path, monkeypatch, forget_carla, straight):
     real = tmp_path / "site" / "carla"
     real.mkdir(parents=True)
     (real / "__init__.py").write_text(textwrap.dedent('''
@@ -221,7 +221,7 @@ def test_a_real_carla_is_not_shadowed(tmp_path, monkeypatch, forget_carla):
 
         class Agent(autonomous_agent.AutonomousAgent):
             def run_step(self, input_data, timestamp):
-                return carla.VehicleControl(throttle=0.25, steer=-0.5)
+                return carla.VehicleControl(throttle=0.75, steer=0.0)
         ''')
     cls = load_agent_class(str(agent))
     module = sys.modules[cls.__module__]
@@ -229,8 +229,15 @@ def test_a_real_carla_is_not_shadowed(tmp_path, monkeypatch, forget_carla):
     assert issubclass(cls, AutonomousAgent)            # leaderboard is not installed: the stand-in
     control = cls("").run_step({}, 0.05)
     assert type(control) is not VehicleControl
-    assert VehicleControl.coerce(control) == VehicleControl(throttle=0.25, steer=-0.5)   # what the evaluator drives
+    assert VehicleControl.coerce(control) == VehicleControl(throttle=0.75)   # what the evaluator drives
     assert sys.modules["carla"] is module.carla        # the real package stays as imported
+    routes = tmp_path / "routes.xml"
+    write_routes(routes, [straight])
+    cfg = EvalConfig(routes=str(routes), agent=str(agent), checkpoint=str(tmp_path / "r.json"),
+                     options=RunOptions(traffic=False, max_ticks=80))
+    evaluate(cfg, echo=lambda *_: None, show_progress=False)
+    record = read_checkpoint(tmp_path / "r.json").records[0]
+    assert "crashed" not in record.status and record.route_completion > 0   # its controls drove the car
 
 
 def test_the_stand_ins_are_only_there_for_the_import(tmp_path):
