@@ -5,11 +5,11 @@
 
 Evaluates the routes (traffic and the shipped scenarios) once per (backend, workers), in the order
 local 1, ray 1, local 2, ray 2, and checks that every run gives the same records (wall time aside).
-Ray runs start their own local instance (its start-up is timed apart and included in the wall
-time).  The per-route overhead of Ray is (Ray wall - local wall) / routes at the same worker count;
-``--noop`` also times that many empty tasks through each backend (the bare dispatch cost).  The
-load average is recorded before and after every run, as other jobs share the machine.  Results go
-to benchmarks/results/bench_ray.json.
+A Ray run starts its own local instance through the backend, as ``mmfn-eval --backend ray`` does;
+its wall time includes that start-up, which ``--noop`` times apart with that many empty tasks
+through each backend (the bare dispatch cost).  The per-route overhead of Ray is (Ray wall - local
+wall) / routes at the same worker count.  The load average is recorded before and after every run,
+as other jobs share the machine.  Results go to benchmarks/results/bench_ray.json after every run.
 """
 
 from __future__ import annotations
@@ -54,41 +54,45 @@ def evaluation(args, backend: str, workers: int, out: Path) -> dict:
                      scenarios=default_scenarios(args.routes), workers=workers, route_ids=tuple(args.route_id),
                      options=RunOptions(track=Track(agent_track(args.agent, builtins))), backend=Backend(backend))
     load0 = os.getloadavg()
-    ray_start = 0.0
     t0 = time.perf_counter()
-    if backend == "ray":
-        import ray
-
-        ray.init(num_cpus=max(workers, os.cpu_count() or 1), include_dashboard=False, logging_level="WARNING")
-        ray_start = time.perf_counter() - t0
-    try:
-        evaluate(cfg, echo=lambda *_: None, show_progress=False)
-    finally:
-        if backend == "ray":
-            ray.shutdown()
+    evaluate(cfg, echo=lambda *_: None, show_progress=False)
     wall = time.perf_counter() - t0
     recs = records(checkpoint)
-    return {"backend": backend, "workers": workers, "wall_s": round(wall, 2), "ray_start_s": round(ray_start, 2),
+    return {"backend": backend, "workers": workers, "wall_s": round(wall, 2),
             "routes": len(recs), "game_s": round(sum(r["meta"]["duration_game"] for r in recs), 2),
             "load_before": [round(v, 2) for v in load0], "load_after": [round(v, 2) for v in os.getloadavg()],
             "records": recs}
 
 
-def noop_dispatch(backend: str, n: int) -> float:
-    """Milliseconds per empty task (one worker; Ray's start-up excluded)."""
+def noop_dispatch(backend: str, n: int) -> dict:
+    """Ray's start-up with its first task (s), then milliseconds per empty task (one worker)."""
     tasks = [Task(i, i) for i in range(n)]
+    start = 0.0
     if backend == "ray":
         import ray
 
-        ray.init(num_cpus=1, include_dashboard=False, logging_level="WARNING")
-        run_tasks(Backend("ray"), 1, _noop, tasks[:5], lambda t, r: None)      # the worker process starts
+        t0 = time.perf_counter()
+        ray.init(num_cpus=1, include_dashboard=False, logging_level="WARNING", _system_config={"worker_niceness": 0})
+        run_tasks(Backend("ray"), 1, _noop, tasks[:1], lambda t, r: None)      # the worker process starts
+        start = time.perf_counter() - t0
     t0 = time.perf_counter()
     try:
         run_tasks(Backend(backend), 1, _noop, tasks, lambda t, r: None)
     finally:
         if backend == "ray":
             ray.shutdown()
-    return 1000 * (time.perf_counter() - t0) / n
+    return {"start_s": round(start, 2), "ms_per_task": round(1000 * (time.perf_counter() - t0) / n, 3)}
+
+
+def summary(args, runs: list[dict], noop: dict) -> dict:
+    by = {(r["backend"], r["workers"]): r for r in runs}
+    overhead = {str(w): round((by["ray", w]["wall_s"] - by["local", w]["wall_s"]) / by["local", w]["routes"], 2)
+                for (b, w) in by if b == "ray" and ("local", w) in by}
+    return {"routes_file": args.routes, "agent": args.agent, "route_ids": args.route_id,
+            "machine": platform.machine(), "cpus": os.cpu_count(),
+            "records_identical": all(r["records"] == runs[0]["records"] for r in runs),
+            "runs": [{k: v for k, v in r.items() if k != "records"} for r in runs],
+            "ray_overhead_s_per_route": overhead, "noop": noop}
 
 
 def main() -> None:
@@ -102,6 +106,7 @@ def main() -> None:
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     out = Path(tempfile.mkdtemp(prefix="bench-ray-"))
+    noop = {b: noop_dispatch(b, args.noop) for b in args.backends.split(",")} if args.noop else {}
     runs = []
     for workers in [int(w) for w in args.workers.split(",")]:
         for backend in args.backends.split(","):
@@ -109,22 +114,15 @@ def main() -> None:
             r = runs[-1]
             print(f"{backend:>5} x{workers}: {r['wall_s']:8.1f} s wall, {r['routes']} routes, "
                   f"load {r['load_before'][0]:.2f} -> {r['load_after'][0]:.2f}", flush=True)
-    identical = all(r["records"] == runs[0]["records"] for r in runs)
-    by = {(r["backend"], r["workers"]): r for r in runs}
-    overhead = {str(w): round((by["ray", w]["wall_s"] - by["local", w]["wall_s"]) / by["local", w]["routes"], 2)
-                for (b, w) in by if b == "ray" and ("local", w) in by}
-    noop = {b: round(noop_dispatch(b, args.noop), 3) for b in args.backends.split(",")} if args.noop else {}
-    result = {"routes_file": args.routes, "agent": args.agent, "route_ids": args.route_id,
-              "machine": platform.machine(), "cpus": os.cpu_count(), "records_identical": identical,
-              "runs": [{k: v for k, v in r.items() if k != "records"} for r in runs],
-              "ray_overhead_s_per_route": overhead, "noop_task_ms": noop}
-    (ROOT / "benchmarks" / "results").mkdir(parents=True, exist_ok=True)
-    (ROOT / "benchmarks" / "results" / "bench_ray.json").write_text(json.dumps(result, indent=2))
+            result = summary(args, runs, noop)
+            (ROOT / "benchmarks" / "results").mkdir(parents=True, exist_ok=True)
+            (ROOT / "benchmarks" / "results" / "bench_ray.json").write_text(json.dumps(result, indent=2))
+    overhead, identical = result["ray_overhead_s_per_route"], result["records_identical"]
     if args.json:
         print(json.dumps(result))
         return
     print(f"records identical across runs: {identical}")
-    print(f"Ray overhead per route (s): {overhead}; empty task (ms): {noop}")
+    print(f"Ray overhead per route (s): {overhead}; Ray start-up and empty tasks: {noop}")
 
 
 if __name__ == "__main__":

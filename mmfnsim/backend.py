@@ -199,8 +199,8 @@ def _connect(ray, backend: Backend, workers: int) -> bool:
     if ray.is_initialized():
         return False
     kwargs: dict = {"include_dashboard": False, "logging_level": "WARNING"}
-    if backend.ray_address is None:
-        kwargs["num_cpus"] = max(workers, os.cpu_count() or 1)
+    if backend.ray_address is None:           # workers at the local backend's priority (Ray's default: nice 15)
+        kwargs.update(num_cpus=max(workers, os.cpu_count() or 1), _system_config={"worker_niceness": 0})
     main = threading.current_thread() is threading.main_thread()
     handler = signal.getsignal(signal.SIGTERM)
     try:
