@@ -127,6 +127,21 @@ def test_collection_bytes_equal_on_ray(ray_instance, routes, tmp_path):
     assert {k: v for k, v in a.items() if k != "code_version"} == {k: v for k, v in b.items() if k != "code_version"}
 
 
+def test_a_cancelled_collection_task_leaves_a_route_without_frames(ray_instance, routes, tmp_path):
+    from mmfn.data.collector import CollectSettings
+    from mmfn.data.driver import CollectConfig, collect
+
+    out = tmp_path / "data"
+    cfg = CollectConfig(str(routes), str(out), CollectSettings(max_ticks=30, traffic=False), route_ids=("0",),
+                        backend=Backend("ray", overrun=0.0, grace_s=0.3))
+    index = collect(cfg, echo=lambda s: None, show_progress=False)
+    assert index["complete"] and index["frames"] == 0
+    assert index["routes"][0]["status"] == "Failed - Simulation crashed"
+    summary = json.loads((out / index["routes"][0]["folder"] / "route.json").read_text())
+    assert "cancelled after 0 s of wall time" in summary["log"][0]
+    assert sorted(p.name for p in (out / index["routes"][0]["folder"]).iterdir()) == ["route.json"]
+
+
 def test_sigterm_stops_a_ray_run_and_resume_completes_it(routes, local_run, tmp_path):
     """Ray replaces the SIGTERM handler in ray.init; the driver still stops with exit 130 and its message."""
     conf = tmp_path / "agent.json"
