@@ -42,13 +42,16 @@ MAX_SPEED = 12.0                   # m/s
 LIMIT_FACTOR = 0.8                 # of the lane speed limit
 LATERAL_ACCEL = 2.0                # m/s2 in curves
 CURVE_BASE = 4                     # route nodes either side of the curvature estimate
-PASS_SPEED = 6.0                   # m/s while out of the lane
+PASS_SPEED = 8.0                   # m/s while out of the lane
 PATH_LENGTH = 90                   # route nodes (1 m) ahead
+RADIUS = (100.0, 3.0)              # m + s * v: actors forecast (oncoming traffic for a pass, 15 s away)
 PARKED_S = 15.0                    # s a non-traffic vehicle stands before it counts as an obstacle to pass
 QUEUE_GAP = 25.0                   # m: a standing car with a vehicle this close ahead of it is queuing
 BLOCK_AHEAD = 40.0                 # m, static obstacles this close are passed
 BLOCK_GAP = 10.0                   # m, static obstacles closer to each other are passed at once
-PASS_CLEARANCE = 2.0               # s an oncoming actor must arrive after the ego is back in its lane
+PASS_CLEARANCE = 1.5               # s an oncoming actor must arrive after the ego is back in its lane
+PASS_RAMP = 10.0                   # m over which the ego swings out before the first obstacle
+RETURN_RAMP = (3.0, 8.0)           # m over which an ego off its lane returns (1.5 s x v, clipped)
 LIGHT_DECEL = 5.0                  # m/s2: a light that is not green is stopped for when this suffices
 YELLOW_TRUST = 2.0                 # s of yellow the ego counts on to clear the line
 TAIL_GAP = 0.05                    # m the tail keeps from the line when it stops across it
@@ -56,6 +59,7 @@ SPEED_DELTA, MAX_THROTTLE = 0.8, 0.8
 BRAKE_ABOVE = 0.5                  # m/s over the target speed: brake
 LOOKAHEAD = (4.0, 0.3)             # steering target on the path: m + s * v
 DEADLOCK_S = 8.0
+STOP_WATCH = 40.0                  # m: stop signs closer than this are handed to the stop-sign monitor
 CREEP_SPEED = 2.0
 CREEP_HORIZON = 1.5                # s
 
@@ -135,8 +139,10 @@ class ForecastPilot(ExpertAgent):
             for lane, along in zip(sig.stop_lanes, sig.stop_alongs):
                 wp = town.waypoint_at(int(lane), float(along))
                 d = np.hypot(self.route_xy[:, 0] - wp.x, self.route_xy[:, 1] - wp.y)
-                k = int(np.argmin(d))
-                if d[k] < 1.5 and math.cos(yaw[k] - wp.yaw) > 0.8:
+                close = np.flatnonzero((d < 1.5) & (np.cos(yaw - wp.yaw) > 0.8))
+                # every pass of the route over the line (a route may cross it more than once)
+                for run in np.split(close, np.flatnonzero(np.diff(close) > 5) + 1) if len(close) else []:
+                    k = int(run[np.argmin(d[run])])
                     dx, dy = wp.x - self.route_xy[k, 0], wp.y - self.route_xy[k, 1]
                     rel = dx * math.cos(yaw[k]) + dy * math.sin(yaw[k])
                     out.append((float(self.route_s[k] + rel), int(sig.id)))
@@ -210,7 +216,7 @@ class ForecastPilot(ExpertAgent):
         town = self.privileged.town
         ex = float(ego.extent[0])
         width = float(self.route_width[min(self.progress, len(self.route_width) - 1)])
-        s_in = max(0.0, first - ex - 14.0)
+        s_in = max(0.0, first - ex - PASS_RAMP)
         ramp_in = max(first - ex - 0.5 - s_in, 4.0)
         s_out = end + ex + 3.0
         out = []
@@ -229,9 +235,9 @@ class ForecastPilot(ExpertAgent):
             out.append((path, s_out + 8.0))
         return out
 
-    def _oncoming_clear(self, path, s_back: float, roll_s, roll_v, fc, ignore) -> bool:
-        """No actor in ``path``'s corridor coming towards the ego arrives within PASS_CLEARANCE of the
-        ego's return to its lane (at ``s_back``)."""
+    def _oncoming_clear(self, route, offset: float, s_back: float, roll_s, roll_v, fc, ignore) -> bool:
+        """No actor in the pass lane (``offset`` m beside ``route``) coming towards the ego arrives
+        within ``PASS_CLEARANCE`` of the ego's return to its lane (at arc ``s_back``)."""
         if roll_s[-1] >= s_back:
             t_back = float(np.interp(s_back, roll_s, TIMES))
         else:
@@ -239,9 +245,9 @@ class ForecastPilot(ExpertAgent):
         keep = ~ignore & (fc.speed > 0.2)
         if not keep.any():
             return True
-        s, lat, pyaw = path.project(fc.xy[keep, 0])
+        s, lat, pyaw = route.project(fc.xy[keep, 0])
         toward = np.cos(fc.yaw[keep, 0] - pyaw) < -0.5
-        near = toward & (np.abs(lat) < 3.0) & (s > 0)
+        near = toward & (np.abs(lat - offset) < 2.5) & (s > 0)
         arrive = (s - s_back) / np.maximum(fc.speed[keep], 0.1)
         return not np.any(near & (arrive < t_back + PASS_CLEARANCE))
 
@@ -252,13 +258,14 @@ class ForecastPilot(ExpertAgent):
         route = P.route_path(self.route_xy, self.v_allow, start, ego.pos[:2], PATH_LENGTH)
         ego_s = float(self.route_s[start] - route.s[0])
         lat0 = float(route.project(ego.pos[None, :2])[1][0])
-        fc = forecast(world, snap, self.privileged.ego_id, ego.pos[:2], 40.0 + 5.0 * v, TIMES)
+        fc = forecast(world, snap, self.privileged.ego_id, ego.pos[:2], RADIUS[0] + RADIUS[1] * v, TIMES)
         for aid, sp, kind in zip(fc.ids, fc.speed, fc.kinds):
             if kind == int(ActorKind.VEHICLE):
                 self.standing[int(aid)] = self.standing.get(int(aid), 0.0) + PLAN_EVERY * 0.05 if sp < 0.2 else 0.0
         ignore = self._ignored(fc, ego)
         half = np.asarray(ego.extent[:2], float)
-        base = P.cautious(P.shifted(route, lat0, 0.0, 0.0, max(8.0, 1.5 * v)), fc, float(half[0]), ignore)
+        back_in = float(np.clip(1.5 * v, RETURN_RAMP[0], RETURN_RAMP[1]))    # back into the lane
+        base = P.cautious(P.shifted(route, lat0, 0.0, 0.0, back_in), fc, float(half[0]), ignore)
         line_limits, light = self._line_limits(snap, ego, ego_s)
         lines = [P.Leader(s, 0.0, 0.0) for s in line_limits]
         leads0 = P.leaders(route, fc, half, ignore)
@@ -295,7 +302,7 @@ class ForecastPilot(ExpertAgent):
             line_ok &= front.max(1) <= lim + TAIL_GAP
         for k, q in enumerate(which):
             if backs[q] is not None and first[k] >= len(TIMES):
-                line_ok[k] &= self._oncoming_clear(paths[q], backs[q], roll.s[k], roll.v[k], fc, ignore)
+                line_ok[k] &= self._oncoming_clear(route, paths[q].offset, backs[q], roll.s[k], roll.v[k], fc, ignore)
         offsets = np.array([paths[q].offset for q in which])
         best = P.choose(roll, first, line_ok, offsets, len(TIMES), self.passing)
         if creep and (best < 0 or roll.s[best, -1] < 0.5):
@@ -333,7 +340,10 @@ class ForecastPilot(ExpertAgent):
         self._update_progress(ego)
         self.still = self.still + 0.05 if abs(speed) < 0.1 else 0.0
         _, stops = self.signals()
-        stop = self.stop_monitor.step(town, ego, nearby_signals(ego, stops))
+        stop = None
+        near_stop = len(stops) and np.min(np.hypot(*(stops.center[:, :2] - ego.pos[:2]).T)) < STOP_WATCH
+        if near_stop or self.stop_monitor.affected:     # the monitor only reacts to signs within 30 m
+            stop = self.stop_monitor.step(town, ego, nearby_signals(ego, stops))
         if self.plan is None or self.step - self.plan[3] >= PLAN_EVERY:
             path, speeds, hazards = self._plan(snap, ego)
             self.plan = (path, TIMES, speeds, self.step, hazards)

@@ -20,7 +20,7 @@ IDM_ACCEL = 2.0            # m/s2
 IDM_DECEL = 3.0            # m/s2, comfortable
 IDM_HEADWAY = 1.0          # s
 IDM_GAP = 2.5              # m, standstill gap to a vehicle
-STATIC_GAP = 4.5           # m, standstill gap to a static obstacle (room to swing out and pass it)
+STATIC_GAP = 9.0           # m, standstill gap to a static obstacle (room to swing out and pass it)
 LINE_GAP = 0.3             # m, standstill gap to a stop line
 # safety margins of the ego box (grow with speed)
 MARGIN_FRONT = (0.4, 0.3)  # m + s * v: ahead of the ego's front bumper
