@@ -1,6 +1,6 @@
 """The paper's Table II on this simulator: six models trained on AUTO and on MMFN expert data.
 
-    python benchmarks/table2.py [--stage collect|train|evaluate|report|all] [--experts auto mmfn]
+    python benchmarks/table2.py [--stage collect|train|evaluate|report|all] [--experts auto mmfn [forecast]]
                                 [--models ...] [--seeds 0 1 2] [--root ~/.cache/mmfn/table2] [--workers 2]
 
 Stages, each resumable (run the script again after a kill, or in a later session):
@@ -54,6 +54,8 @@ from mmfnsim.leaderboard.route_runner import RunOptions  # noqa: E402
 from mmfnsim.leaderboard.statistics import INFRACTION_KEYS  # noqa: E402
 
 EXPERTS = ("auto", "mmfn")
+#: ``--experts`` choices: the paper's two and, on request only, ``forecast`` (not the paper's; docs/experts.md)
+ALL_EXPERTS = EXPERTS + ("forecast",)
 ROUTE_FILES = sorted((ROOT / "routes" / "training").glob("*_short.xml"))
 ROUTE_IDS = tuple(str(i) for i in range(12))
 PROTOCOL = {"preset": "cpu", "epochs": 16, "batch": 32, "lr": 1e-4, "weight_decay": 0.01, "seed": 42,
@@ -272,6 +274,8 @@ def stage_report(experts: list[str], models: list[str], seeds: list[int]) -> Non
         return "–" if cell is None else mean_std(cell[key], digits)
 
     def paper(expert, name, i, digits):
+        if (expert, name) not in PAPER:         # the forecast expert is not the paper's
+            return "–"
         m, sd = PAPER[(expert, name)][i]
         return f"{m:.{digits}f} ± {sd:.{digits}f}"
 
@@ -305,7 +309,7 @@ def stage_report(experts: list[str], models: list[str], seeds: list[int]) -> Non
                     f"{' > '.join(LABELS[m] for m in PAPER_ORDER if m in done)}; Kendall's tau {tau:+.2f} "
                     f"over {len(done)} models."]
         out.append("")
-    if set(experts) == {"auto", "mmfn"}:
+    if {"auto", "mmfn"} <= set(experts):
         out += ["## MMFN data minus AUTO data", "", "| model | ΔDS | ΔRC | ΔInfra/km | paper ΔDS |",
                 "|---|---|---|---|---|"]
         for name in PAPER_ORDER[::-1]:
@@ -395,7 +399,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--stage", default="all",
                     choices=["collect", "train", "evaluate", "carla", "report", "ship", "all"])
-    ap.add_argument("--experts", nargs="+", choices=EXPERTS, default=list(EXPERTS))
+    ap.add_argument("--experts", nargs="+", choices=ALL_EXPERTS, default=list(EXPERTS))
     ap.add_argument("--models", nargs="+", choices=MODEL_NAMES, default=list(MODEL_NAMES))
     ap.add_argument("--root", type=Path, default=Path.home() / ".cache" / "mmfn" / "table2")
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
