@@ -1,7 +1,7 @@
 """Scaling of the evaluation: wall time with 1 and 2 workers, the local backend against Ray.
 
     python benchmarks/bench_ray.py [--routes routes/neat12.xml] [--agent expert-mmfn] [--workers 1,2]
-                                   [--backends local,ray] [--route-id ID ...] [--noop 200] [--json]
+                                   [--backends local,ray] [--route-id ID ...] [--noop 200] [--results FILE] [--json]
 
 Evaluates the routes (traffic and the shipped scenarios) once per (backend, workers), in the order
 local 1, ray 1, local 2, ray 2, and checks that every run gives the same records (wall time aside).
@@ -9,7 +9,8 @@ A Ray run starts its own local instance through the backend, as ``mmfn-eval --ba
 its wall time includes that start-up, which ``--noop`` times apart with that many empty tasks
 through each backend (the bare dispatch cost).  The per-route overhead of Ray is (Ray wall - local
 wall) / routes at the same worker count.  The load average is recorded before and after every run,
-as other jobs share the machine.  Results go to benchmarks/results/bench_ray.json after every run.
+as other jobs share the machine.  Results go to benchmarks/results/bench_ray.json (or ``--results``)
+after every run.
 """
 
 from __future__ import annotations
@@ -103,6 +104,7 @@ def main() -> None:
     ap.add_argument("--backends", default="local,ray")
     ap.add_argument("--route-id", action="append", default=[])
     ap.add_argument("--noop", type=int, default=200, help="Empty tasks timed per backend (0: none).")
+    ap.add_argument("--results", default=str(ROOT / "benchmarks" / "results" / "bench_ray.json"))
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     out = Path(tempfile.mkdtemp(prefix="bench-ray-"))
@@ -115,8 +117,8 @@ def main() -> None:
             print(f"{backend:>5} x{workers}: {r['wall_s']:8.1f} s wall, {r['routes']} routes, "
                   f"load {r['load_before'][0]:.2f} -> {r['load_after'][0]:.2f}", flush=True)
             result = summary(args, runs, noop)
-            (ROOT / "benchmarks" / "results").mkdir(parents=True, exist_ok=True)
-            (ROOT / "benchmarks" / "results" / "bench_ray.json").write_text(json.dumps(result, indent=2))
+            Path(args.results).parent.mkdir(parents=True, exist_ok=True)
+            Path(args.results).write_text(json.dumps(result, indent=2))
     overhead, identical = result["ray_overhead_s_per_route"], result["records_identical"]
     if args.json:
         print(json.dumps(result))
