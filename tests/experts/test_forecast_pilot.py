@@ -80,3 +80,11 @@ def test_stops_for_a_car_standing_across_the_junction_path():
     d.hooks.clear()
     d.run(20.0)
     assert d.completed and d.infractions() == []
+
+
+def test_registered_as_builtin_and_collect_expert():
+    from mmfn.data.collector import expert_class
+    from mmfn.experts import BUILTIN_AGENTS
+
+    assert BUILTIN_AGENTS["expert-forecast"] == "mmfn.experts.forecast_pilot:ForecastPilot"
+    assert expert_class("forecast") is ForecastPilot
