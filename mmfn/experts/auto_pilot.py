@@ -11,18 +11,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from mmfn.experts.base import COMMAND_PLANNER, SPEED_PID, TURN_PID, WAYPOINT_PLANNER, ExpertAgent
+from mmfn.experts.base import ExpertAgent
 from mmfn.experts.geometry import angle_to, compass, to_gps
 from mmfn.experts.hazards import (
-    StopSignMonitor,
     affecting_light,
     auto_vehicle_hazard,
     auto_walker_hazard,
     nearby_signals,
     red_light_hazard,
 )
-from mmfn.experts.pid import PIDController
-from mmfn.experts.route_planner import RoutePlanner
 
 MAX_THROTTLE = 0.75
 SPEED_DELTA = 0.25
@@ -38,15 +35,7 @@ class AutoPilot(ExpertAgent):
 
     def _init(self) -> None:
         super()._init()
-        dense_xy, dense_cmd = self.dense_route_internal()
-        plan_xy, plan_cmd = self.plan_internal()
-        self.waypoint_planner = RoutePlanner(*WAYPOINT_PLANNER)
-        self.waypoint_planner.set_route(to_gps(dense_xy), dense_cmd, dense_xy[:, 2])
-        self.command_planner = RoutePlanner(*COMMAND_PLANNER)
-        self.command_planner.set_route(to_gps(plan_xy), plan_cmd, plan_xy[:, 2])
-        self.turn_controller = PIDController(*TURN_PID)
-        self.speed_controller = PIDController(*SPEED_PID)
-        self.stop_monitor = StopSignMonitor()
+        self._init_followers(to_gps)
 
     def hazards(self, snap, ego, vehicles, walkers) -> dict:
         """``_should_brake``'s four tests, every one evaluated each step (the stop-sign state machine runs)."""

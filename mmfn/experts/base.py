@@ -20,7 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from mmfn.experts.geometry import from_world
-from mmfn.experts.hazards import Ego, SignalSet, light_volumes, split_snapshot
+from mmfn.experts.hazards import Ego, SignalSet, StopSignMonitor, light_volumes, split_snapshot
+from mmfn.experts.pid import PIDController
+from mmfn.experts.route_planner import RoutePlanner
 from mmfnsim.errors import AgentError
 from mmfnsim.leaderboard.agent import AutonomousAgent, Track, config_int, read_json_config
 from mmfnsim.map import RoadOption
@@ -136,6 +138,19 @@ class ExpertAgent(AutonomousAgent):
         dense_xy, _ = self.dense_route_internal()
         self.rng = route_seed(dense_xy, self.config.seed)
         self.initialized = True
+
+    def _init_followers(self, frame) -> None:
+        """The two route planners (dense route, plan; node positions through ``frame``: to_gps or to_world),
+        the turn and speed PIDs and the stop-sign monitor, as every expert of mmfn-spec 1 has them."""
+        dense_xy, dense_cmd = self.dense_route_internal()
+        plan_xy, plan_cmd = self.plan_internal()
+        self.waypoint_planner = RoutePlanner(*WAYPOINT_PLANNER)
+        self.waypoint_planner.set_route(frame(dense_xy), dense_cmd, dense_xy[:, 2])
+        self.command_planner = RoutePlanner(*COMMAND_PLANNER)
+        self.command_planner.set_route(frame(plan_xy), plan_cmd, plan_xy[:, 2])
+        self.turn_controller = PIDController(*TURN_PID)
+        self.speed_controller = PIDController(*SPEED_PID)
+        self.stop_monitor = StopSignMonitor()
 
     def state(self):
         """(snapshot, ego, other vehicles, walkers) now."""

@@ -26,12 +26,10 @@ import math
 import numpy as np
 
 from mmfn.experts import proposals as P
-from mmfn.experts.base import COMMAND_PLANNER, SPEED_PID, TURN_PID, WAYPOINT_PLANNER, ExpertAgent
+from mmfn.experts.base import ExpertAgent
 from mmfn.experts.forecast import forecast
 from mmfn.experts.geometry import angle_to, compass, to_gps
-from mmfn.experts.hazards import StopSignMonitor, nearby_signals
-from mmfn.experts.pid import PIDController
-from mmfn.experts.route_planner import RoutePlanner
+from mmfn.experts.hazards import nearby_signals
 from mmfnsim.world.snapshot import ActorKind, LightState
 
 PLAN_EVERY = 2                     # ticks between plans (the PIDs run every tick)
@@ -96,8 +94,7 @@ class ForecastPilot(ExpertAgent):
         super()._init()
         priv = self.privileged
         world, town = priv.world, priv.town
-        dense_xy, dense_cmd = self.dense_route_internal()
-        plan_xy, plan_cmd = self.plan_internal()
+        dense_xy, _ = self.dense_route_internal()
         self.route_xy = dense_xy[:, :2]
         seg = np.hypot(*np.diff(self.route_xy, axis=0).T)
         self.route_s = np.r_[0.0, np.cumsum(seg)]
@@ -112,13 +109,7 @@ class ForecastPilot(ExpertAgent):
         self.route_width = widths
         self.v_allow = allowed_speed(self.route_xy, limits)
         self.route_lines = self._route_stop_lines(town, yaw)
-        self.waypoint_planner = RoutePlanner(*WAYPOINT_PLANNER)
-        self.waypoint_planner.set_route(to_gps(dense_xy), dense_cmd, dense_xy[:, 2])
-        self.command_planner = RoutePlanner(*COMMAND_PLANNER)
-        self.command_planner.set_route(to_gps(plan_xy), plan_cmd, plan_xy[:, 2])
-        self.turn_controller = PIDController(*TURN_PID)
-        self.speed_controller = PIDController(*SPEED_PID)
-        self.stop_monitor = StopSignMonitor()
+        self._init_followers(to_gps)
         r = world.fleet.row(priv.ego_id)
         self.accel_max = float(world.fleet.p.max_drive_accel[r])
         self.brake_max = float(world.fleet.p.brake_decel[r])

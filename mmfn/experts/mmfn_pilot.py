@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from mmfn.experts.base import COMMAND_PLANNER, SPEED_PID, TURN_PID, WAYPOINT_PLANNER, ExpertAgent
+from mmfn.experts.base import ExpertAgent
 from mmfn.experts.geometry import (
     angle_to,
     cal_distance,
@@ -22,7 +22,6 @@ from mmfn.experts.geometry import (
     yaw_to_world,
 )
 from mmfn.experts.hazards import (
-    StopSignMonitor,
     affecting_light,
     lane_waypoints,
     nearby_signals,
@@ -37,8 +36,6 @@ from mmfn.experts.mmfn_hazards import (
     vehicle_hazard,
     walker_hazard,
 )
-from mmfn.experts.pid import PIDController
-from mmfn.experts.route_planner import RoutePlanner
 
 MAX_THROTTLE = 0.8
 SPEED_DELTA = 0.8
@@ -55,15 +52,7 @@ class MMFNPilot(ExpertAgent):
 
     def _init(self) -> None:
         super()._init()
-        dense_xy, dense_cmd = self.dense_route_internal()
-        plan_xy, plan_cmd = self.plan_internal()
-        self.waypoint_planner = RoutePlanner(*WAYPOINT_PLANNER)
-        self.waypoint_planner.set_route(to_world(dense_xy), dense_cmd, dense_xy[:, 2])
-        self.command_planner = RoutePlanner(*COMMAND_PLANNER)
-        self.command_planner.set_route(to_world(plan_xy), plan_cmd, plan_xy[:, 2])
-        self.turn_controller = PIDController(*TURN_PID)
-        self.speed_controller = PIDController(*SPEED_PID)
-        self.stop_monitor = StopSignMonitor()
+        self._init_followers(to_world)
         self._node_wp: dict = {}       # lane waypoints of route nodes, by (planner, node index)
         self.lane_counter = 0          # steps blocked by a slow car in the target lane
         self.over_time = False
