@@ -349,7 +349,7 @@ def stage_report(experts: list[str], models: list[str], seeds: list[int]) -> Non
 def carla_section(seeds: list[int]) -> list[str]:
     """Per town DS / RC / Infra/km of the shipped checkpoint beside the experts on NEAT's CARLA-town routes."""
     runs = {"shipped MMFN-VectorNet": [carla_path(s) for s in seeds],
-            **{f"expert-{e}": [carla_expert_path(e, s) for s in seeds] for e in EXPERTS}}
+            **{f"expert-{e}": [carla_expert_path(e, s) for s in seeds] for e in ALL_EXPERTS}}
     per: dict[tuple[str, str], dict[str, list[float]]] = {}
     towns: list[str] = []
     for who, paths in runs.items():
