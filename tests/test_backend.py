@@ -139,6 +139,7 @@ def test_a_cancelled_collection_task_leaves_a_route_without_frames(ray_instance,
     assert index["routes"][0]["status"] == "Failed - Simulation crashed"
     summary = json.loads((out / index["routes"][0]["folder"] / "route.json").read_text())
     assert "cancelled after 0 s of wall time" in summary["log"][0]
+    assert "cancelled" in summary["task_failure"]          # so --resume drives it again
     assert sorted(p.name for p in (out / index["routes"][0]["folder"]).iterdir()) == ["route.json"]
 
 

@@ -341,12 +341,13 @@ def collect_route(job: RouteJob, out_dir: str | Path, settings: CollectSettings,
 
 
 def fail_route(job: RouteJob, out_dir: str | Path, settings: CollectSettings, reason: str) -> dict:
-    """A route whose task never finished (cancelled, its worker lost): no frames, the reason in its log."""
+    """A route whose task never finished (cancelled, its worker lost): no frames, the reason in its log and in
+    ``task_failure``, which makes ``--resume`` drive it again (a crash inside the route is final: it would recur)."""
     route_dir = Path(out_dir) / job.folder
     if route_dir.exists():
         shutil.rmtree(route_dir)
     route_dir.mkdir(parents=True)
-    summary = route_summary(job, settings, None, None, [f"route {job.route.id}: {reason}"])
+    summary = {**route_summary(job, settings, None, None, [f"route {job.route.id}: {reason}"]), "task_failure": reason}
     F.write_atomic(route_dir / "route.json", F.json_bytes(summary))
     return summary
 

@@ -124,7 +124,7 @@ def collect(cfg: CollectConfig, echo: Callable[[str], None] = print, show_progre
     done: dict[str, dict] = {}
     for job in jobs:
         summary = read_route(out, job.folder) if cfg.resume else None
-        if summary is not None and summary.get("key") == job.key \
+        if summary is not None and summary.get("key") == job.key and "task_failure" not in summary \
                 and all(summary.get(k) == v for k, v in header.items()):
             done[job.key] = summary
     todo = [j for j in jobs if j.key not in done]

@@ -240,6 +240,22 @@ def test_sigterm_stops_the_workers_and_resumes_to_the_same_bytes(dataset, route_
     assert a.keys() == b.keys() and [k for k in a if a[k] != b[k]] == []
 
 
+def test_resume_drives_again_a_route_whose_task_failed(dataset, route_file, tmp_path):
+    """A route left by a cancelled or lost task (Ray) is collected again on --resume, to the same bytes."""
+    from mmfn.data.collector import fail_route
+    from mmfn.data.driver import plan_jobs
+
+    out = tmp_path / "ds"
+    collect(_cfg(route_file, out), echo=lambda s: None, show_progress=False)
+    job = plan_jobs(_cfg(route_file, out))[1]
+    fail_route(job, out, _cfg(route_file, out).settings, "task cancelled: test")
+    assert sorted(p.name for p in (out / job.folder).iterdir()) == ["route.json"]
+    lines = []
+    collect(_cfg(route_file, out, resume=True), echo=lines.append, show_progress=False)
+    assert any("2 of 3 routes already collected" in line for line in lines)
+    assert _files(out) == _files(dataset)
+
+
 def test_stats_cli(dataset):
     s = dataset_stats(dataset)
     assert s["frames"] == 33 and s["towns"][TOWN]["frames"] == 33 and s["routes"] == 3
