@@ -31,21 +31,12 @@ from mmfn.cli import agent_track, builtin_agents, default_scenarios  # noqa: E40
 from mmfnsim.backend import Backend, Task, run_tasks  # noqa: E402
 from mmfnsim.leaderboard.agent import Track  # noqa: E402
 from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate  # noqa: E402
-from mmfnsim.leaderboard.results import read_checkpoint  # noqa: E402
+from mmfnsim.leaderboard.results import comparable_records  # noqa: E402
 from mmfnsim.leaderboard.route_runner import RunOptions  # noqa: E402
 
 
 def _noop(payload, progress):
     return payload
-
-
-def records(path: Path) -> list[dict]:
-    out = []
-    for rec in read_checkpoint(path).records:
-        d = rec.to_dict()
-        d["meta"].pop("duration_system")
-        out.append(d)
-    return out
 
 
 def evaluation(args, backend: str, workers: int, out: Path) -> dict:
@@ -58,7 +49,7 @@ def evaluation(args, backend: str, workers: int, out: Path) -> dict:
     t0 = time.perf_counter()
     evaluate(cfg, echo=lambda *_: None, show_progress=False)
     wall = time.perf_counter() - t0
-    recs = records(checkpoint)
+    recs = comparable_records(checkpoint)
     return {"backend": backend, "workers": workers, "wall_s": round(wall, 2),
             "routes": len(recs), "game_s": round(sum(r["meta"]["duration_game"] for r in recs), 2),
             "load_before": [round(v, 2) for v in load0], "load_after": [round(v, 2) for v in os.getloadavg()],

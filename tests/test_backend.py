@@ -17,7 +17,7 @@ from click.testing import CliRunner
 from mmfnsim.backend import RAY_MISSING, Backend, BackendError
 from mmfnsim.leaderboard.agent import Track
 from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate
-from mmfnsim.leaderboard.results import read_checkpoint
+from mmfnsim.leaderboard.results import comparable_records, read_checkpoint
 from mmfnsim.leaderboard.route_file import write_routes
 from mmfnsim.leaderboard.route_runner import RunOptions
 from tests.fault_agent import short_routes
@@ -54,16 +54,6 @@ def _eval(tmp_path, routes, name, agent_cfg, backend=LOCAL, workers=1, repetitio
     return checkpoint
 
 
-def comparable(path) -> list[dict]:
-    """The records without their wall time."""
-    out = []
-    for rec in read_checkpoint(path).records:
-        d = rec.to_dict()
-        d["meta"].pop("duration_system")
-        out.append(d)
-    return out
-
-
 @pytest.fixture(scope="module")
 def local_run(routes, tmp_path_factory) -> Path:
     return _eval(tmp_path_factory.mktemp("local"), routes, "local", {"mode": "follow"}, repetitions=2)
@@ -71,8 +61,8 @@ def local_run(routes, tmp_path_factory) -> Path:
 
 def test_ray_gives_the_records_of_one_local_worker(ray_instance, routes, local_run, tmp_path):
     got = _eval(tmp_path, routes, "ray", {"mode": "follow"}, RAY, workers=2, repetitions=2)
-    assert [r["index"] for r in comparable(got)] == list(range(6))
-    assert comparable(got) == comparable(local_run)
+    assert [r["index"] for r in comparable_records(got)] == list(range(6))
+    assert comparable_records(got) == comparable_records(local_run)
     assert got.with_suffix(".csv").read_text() == local_run.with_suffix(".csv").read_text()
 
 
@@ -97,7 +87,7 @@ def test_a_killed_worker_is_retried_and_its_route_recorded_once(ray_instance, ro
     os.kill(pid, signal.SIGKILL)                # the worker, in the middle of its route
     driver.join(180)
     assert "error" not in box, box.get("error")
-    assert comparable(box["path"]) == comparable(local_run)
+    assert comparable_records(box["path"]) == comparable_records(local_run)
 
 
 def test_an_overrunning_task_is_cancelled_and_recorded_as_failed(ray_instance, routes, tmp_path):
@@ -161,12 +151,12 @@ def test_sigterm_stops_a_ray_run_and_resume_completes_it(routes, local_run, tmp_
     assert proc.wait(60) == 130
     assert "interrupted: finished routes are kept" in proc.stderr.read().decode()
     proc.stderr.close()
-    kept = comparable(checkpoint)
-    assert 1 <= len(kept) < 6 and all(r in comparable(local_run) for r in kept)
+    kept = comparable_records(checkpoint)
+    assert 1 <= len(kept) < 6 and all(r in comparable_records(local_run) for r in kept)
     cfg = EvalConfig(routes=str(routes), agent=AGENT, checkpoint=str(checkpoint), repetitions=2, resume=True,
                      options=RunOptions(traffic=False, agent_config=str(conf), track=Track.SENSORS))
     evaluate(cfg, echo=lambda *_: None, show_progress=False)
-    assert comparable(checkpoint) == comparable(local_run)
+    assert comparable_records(checkpoint) == comparable_records(local_run)
 
 
 def test_without_ray_one_line_and_exit_2(monkeypatch, routes):

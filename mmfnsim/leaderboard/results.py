@@ -49,6 +49,17 @@ def _progress(value, path: Path) -> list[int] | None:
     return list(value)
 
 
+def comparable_records(path: str | Path) -> list[dict]:
+    """The records of a results file as dicts without their wall time (``meta.duration_system``): what two
+    runs of the same evaluation must share bit for bit, whatever the workers or backend."""
+    out = []
+    for rec in read_checkpoint(path).records:
+        d = rec.to_dict()
+        d["meta"].pop("duration_system")
+        out.append(d)
+    return out
+
+
 def read_checkpoint(path: str | Path) -> Checkpoint:
     """Read and validate a results file (ours or CARLA's); raises :class:`CheckpointError`."""
     path = Path(path)

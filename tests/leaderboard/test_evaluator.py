@@ -13,7 +13,7 @@ import pytest
 
 from mmfnsim.leaderboard.agent import Track
 from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate
-from mmfnsim.leaderboard.results import read_checkpoint
+from mmfnsim.leaderboard.results import comparable_records, read_checkpoint
 from mmfnsim.leaderboard.route_file import RouteConfig, write_routes
 from mmfnsim.leaderboard.route_runner import RouteRun, RunOptions
 from mmfnsim.map import Town
@@ -147,15 +147,6 @@ def _eval(tmp_path, routes, checkpoint, agent_cfg, workers=1, resume=False, traf
     return evaluate(cfg, echo=lambda *_: None, show_progress=False)
 
 
-def _comparable(path) -> list[dict]:
-    out = []
-    for rec in read_checkpoint(path).records:
-        d = rec.to_dict()
-        d["meta"].pop("duration_system")
-        out.append(d)
-    return out
-
-
 def test_crash_goes_on_with_the_next_route_and_workers_agree(tmp_path, light_route, town):
     routes = _routes_file(tmp_path, light_route, town)
     one = tmp_path / "one.json"
@@ -166,7 +157,7 @@ def test_crash_goes_on_with_the_next_route_and_workers_agree(tmp_path, light_rou
     two = tmp_path / "two.json"
     _eval(tmp_path, routes, tmp_path / "w1.json", {"mode": "follow"}, traffic=True)
     _eval(tmp_path, routes, two, {"mode": "follow"}, workers=2, traffic=True)
-    assert _comparable(tmp_path / "w1.json") == _comparable(two)
+    assert comparable_records(tmp_path / "w1.json") == comparable_records(two)
     assert (tmp_path / "two.csv").read_text().count("\n") == 3
 
 
@@ -189,4 +180,4 @@ def test_resume_after_a_kill_loses_nothing(tmp_path, light_route, town):
     first = read_checkpoint(killed)
     assert len(first.records) == 1 and first.progress == [1, 2]
     subprocess.run(cmd + ["--resume"], check=True, stdout=subprocess.DEVNULL)
-    assert _comparable(killed) == _comparable(full)
+    assert comparable_records(killed) == comparable_records(full)

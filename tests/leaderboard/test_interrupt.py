@@ -15,7 +15,7 @@ import pytest
 import mmfnsim.leaderboard.results as results_module
 from mmfnsim.leaderboard.agent import Track
 from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate
-from mmfnsim.leaderboard.results import read_checkpoint
+from mmfnsim.leaderboard.results import comparable_records, read_checkpoint
 from mmfnsim.leaderboard.route_file import write_routes
 from mmfnsim.leaderboard.route_runner import RunOptions
 from tests.fault_agent import short_routes
@@ -35,22 +35,13 @@ def setup(tmp_path_factory):
     conf.write_text(json.dumps(SLOW))
     full = root / "full.json"
     _evaluate(routes, conf, full)
-    return routes, conf, comparable(full)
+    return routes, conf, comparable_records(full)
 
 
 def _evaluate(routes, conf, checkpoint, resume=False):
     cfg = EvalConfig(routes=str(routes), agent=AGENT, checkpoint=str(checkpoint), resume=resume,
                      options=RunOptions(traffic=False, agent_config=str(conf), track=Track.SENSORS))
     evaluate(cfg, echo=lambda *_: None, show_progress=False)
-
-
-def comparable(path) -> list[dict]:
-    out = []
-    for rec in read_checkpoint(path).records:
-        d = rec.to_dict()
-        d["meta"].pop("duration_system")
-        out.append(d)
-    return out
 
 
 def _children(pid: int) -> list[int]:
@@ -105,12 +96,12 @@ def test_interrupted_run_keeps_finished_routes_and_resumes(setup, tmp_path, poin
     if rc == 130:
         assert "interrupted: finished routes are kept; continue with --resume" in err and "Traceback" not in err
     _wait(lambda: not [c for c in children if Path(f"/proc/{c}").exists()], 30)
-    kept = comparable(checkpoint) if checkpoint.exists() else []
+    kept = comparable_records(checkpoint) if checkpoint.exists() else []
     assert all(r in full for r in kept)
     if point == "between routes":
         assert len(kept) >= 1
     _evaluate(routes, conf, checkpoint, resume=True)
-    assert comparable(checkpoint) == full
+    assert comparable_records(checkpoint) == full
 
 
 def test_interrupted_while_writing_the_results_file(setup, tmp_path, monkeypatch):
@@ -133,7 +124,7 @@ def test_interrupted_while_writing_the_results_file(setup, tmp_path, monkeypatch
     with pytest.raises(KeyboardInterrupt):
         _evaluate(routes, conf, checkpoint)
     monkeypatch.undo()
-    assert comparable(checkpoint) == full[:1]
+    assert comparable_records(checkpoint) == full[:1]
     assert not list(tmp_path.glob(".run.json.*.tmp"))
     _evaluate(routes, conf, checkpoint, resume=True)
-    assert comparable(checkpoint) == full
+    assert comparable_records(checkpoint) == full
