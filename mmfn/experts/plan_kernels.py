@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from mmfnsim.jit import kernel
+from mmfnsim.world.overlaps import separated_sat
 
 
 @kernel
@@ -39,25 +40,6 @@ def _pose(path_s, xy, yaw, s):
     j = np.searchsorted(path_s, s) - 1
     u = (s - path_s[j]) / (path_s[j + 1] - path_s[j])
     return xy[j, 0] + u * (xy[j + 1, 0] - xy[j, 0]), xy[j, 1] + u * (xy[j + 1, 1] - xy[j, 1]), yaw[j]
-
-
-@kernel
-def _separated(cx, cy, c1, s1, hx1, hy1, dx, dy, c2, s2, hx2, hy2):
-    """Separating-axis test of two oriented rectangles (the second centred at the first + (dx, dy))."""
-    for a in range(4):
-        if a == 0:
-            ax, ay = c1, s1
-        elif a == 1:
-            ax, ay = -s1, c1
-        elif a == 2:
-            ax, ay = c2, s2
-        else:
-            ax, ay = -s2, c2
-        r1 = hx1 * abs(c1 * ax + s1 * ay) + hy1 * abs(-s1 * ax + c1 * ay)
-        r2 = hx2 * abs(c2 * ax + s2 * ay) + hy2 * abs(-s2 * ax + c2 * ay)
-        if abs(dx * ax + dy * ay) > r1 + r2:
-            return True
-    return False
 
 
 @kernel
@@ -136,7 +118,7 @@ def first_overlap(which, s, v, path_s, path_xy, path_yaw, half_x, half_y, margin
                 if dx * dx + dy * dy > r * r:
                     continue
                 yb = box_yaw[b, k]
-                if not _separated(cx, cy, c1, s1, hx, hy, dx, dy, math.cos(yb), math.sin(yb), hx2, hy2):
+                if not separated_sat(dx, dy, c1, s1, hx, hy, math.cos(yb), math.sin(yb), hx2, hy2):
                     hit = b
                     break
             if hit >= 0:

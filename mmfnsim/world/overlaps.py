@@ -28,7 +28,13 @@ def box_overlap_sat(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb):
     """One pair of :func:`boxes_overlap`: the projections on the four axes of both boxes (the swept-path
     test; :func:`box_overlap_scalar` is the cheaper form the contact and spawn tests use)."""
     ca, sa, cb, sb = np.cos(yawa), np.sin(yawa), np.cos(yawb), np.sin(yawb)
-    dx, dy = xb - xa, yb - ya
+    return not separated_sat(xb - xa, yb - ya, ca, sa, exa, eya, cb, sb, exb, eyb)
+
+
+@kernel
+def separated_sat(dx, dy, ca, sa, exa, eya, cb, sb, exb, eyb):
+    """Whether one of the four axes of two oriented rectangles separates them: the second box's centre at
+    the first's + (dx, dy); each box's cos and sin of its yaw and its half extents."""
     for axis in range(4):
         if axis == 0:
             ux, uy = ca, sa
@@ -42,8 +48,8 @@ def box_overlap_sat(xa, ya, yawa, exa, eya, xb, yb, yawb, exb, eyb):
         ra = exa * abs(ca * ux + sa * uy) + eya * abs(-sa * ux + ca * uy)
         rb = exb * abs(cb * ux + sb * uy) + eyb * abs(-sb * ux + cb * uy)
         if proj_d > ra + rb:
-            return False
-    return True
+            return True
+    return False
 
 
 @kernel
