@@ -13,7 +13,8 @@ have passed.  After every repetition (evaluation) and every route
 (collection) the benchmark collects garbage and counts the resident set (VmRSS), the pymunk bodies
 and shapes alive, and the open file descriptors.  Pass criteria: resident memory grows by less than
 50 MB after the first repetition / route; pymunk objects and descriptors return to their level after
-the first; every record and every frame file is present.  Results: benchmarks/results/bench_soak.json.
+the first; every record and every frame file is present.  Results: benchmarks/results/bench_soak.json (a part run alone,
+``--skip-eval`` or ``--skip-collect``, replaces only its own part).
 """
 
 from __future__ import annotations
@@ -139,13 +140,15 @@ def main() -> None:
     args = ap.parse_args()
     cv2.setNumThreads(1)                  # as every evaluation and collection task runs
     out = Path(tempfile.mkdtemp(prefix="bench-soak-"))
-    result = {"machine": platform.machine(), "cpus": os.cpu_count(), "load_before": os.getloadavg()}
-    if not args.skip_eval:
-        result["eval"] = soak_eval(args, out / "eval")
-    if not args.skip_collect:
-        result["collect"] = soak_collect(args, out / "data")
-    result["load_after"] = os.getloadavg()
     path = ROOT / "benchmarks" / "results" / "bench_soak.json"
+    result = json.loads(path.read_text()) if path.is_file() else {}      # a part run alone keeps the other
+    result.update({"machine": platform.machine(), "cpus": os.cpu_count()})
+    if not args.skip_eval:
+        result["eval"] = {"load_before": os.getloadavg(), **soak_eval(args, out / "eval"),
+                          "load_after": os.getloadavg()}
+    if not args.skip_collect:
+        result["collect"] = {"load_before": os.getloadavg(), **soak_collect(args, out / "data"),
+                             "load_after": os.getloadavg()}
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(result, indent=2))
     if args.json:
