@@ -27,10 +27,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from mmfn.cli import agent_track, builtin_agents, default_scenarios  # noqa: E402
+from mmfn.cli import agent_track, builtin_agents  # noqa: E402
 from mmfnsim.backend import Backend, Task, run_tasks  # noqa: E402
 from mmfnsim.leaderboard.agent import Track  # noqa: E402
-from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate  # noqa: E402
+from mmfnsim.leaderboard.evaluator import EvalConfig, default_scenarios, evaluate  # noqa: E402
 from mmfnsim.leaderboard.results import comparable_records  # noqa: E402
 from mmfnsim.leaderboard.route_runner import RunOptions  # noqa: E402
 

@@ -35,13 +35,13 @@ sys.path.insert(0, str(ROOT))
 import cv2  # noqa: E402
 import pymunk  # noqa: E402
 
-from mmfn.cli import agent_track, builtin_agents, default_scenarios  # noqa: E402
+from mmfn.cli import agent_track, builtin_agents  # noqa: E402
 from mmfn.data import formats as F  # noqa: E402
 from mmfn.data.collector import CollectSettings, collect_route  # noqa: E402
 from mmfn.data.dataset_index import build_index, code_version, write_index  # noqa: E402
 from mmfn.data.driver import CollectConfig, plan_jobs  # noqa: E402
 from mmfnsim.leaderboard.agent import Track  # noqa: E402
-from mmfnsim.leaderboard.evaluator import EvalConfig, plan_runs, run_one  # noqa: E402
+from mmfnsim.leaderboard.evaluator import EvalConfig, default_scenarios, plan_runs, run_one  # noqa: E402
 from mmfnsim.leaderboard.results import ResultsFile, read_checkpoint  # noqa: E402
 from mmfnsim.leaderboard.route_runner import RunOptions  # noqa: E402
 

@@ -23,8 +23,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from mmfn.cli import builtin_agents, default_scenarios  # noqa: E402
-from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate  # noqa: E402
+from mmfn.cli import builtin_agents  # noqa: E402
+from mmfnsim.leaderboard.evaluator import EvalConfig, default_scenarios, evaluate  # noqa: E402
 from mmfnsim.leaderboard.results import read_checkpoint  # noqa: E402
 from mmfnsim.leaderboard.route_runner import RunOptions  # noqa: E402
 from mmfnsim.leaderboard.statistics import INFRACTION_KEYS, km_driven  # noqa: E402

@@ -40,7 +40,7 @@ sys.path.insert(0, str(ROOT))
 
 from expert_table import infraction_actor, mean_std, run_expert, town_stats  # noqa: E402
 
-from mmfn.cli import agent_track, builtin_agents, default_scenarios  # noqa: E402
+from mmfn.cli import agent_track, builtin_agents  # noqa: E402
 from mmfn.data.collector import CollectSettings  # noqa: E402
 from mmfn.data.dataset_index import read_index  # noqa: E402
 from mmfn.data.driver import CollectConfig, collect  # noqa: E402
@@ -48,7 +48,7 @@ from mmfn.data.formats import write_atomic  # noqa: E402
 from mmfn.models import MODEL_NAMES  # noqa: E402
 from mmfn.train.loop import TrainConfig, train  # noqa: E402
 from mmfnsim.leaderboard.agent import Track  # noqa: E402
-from mmfnsim.leaderboard.evaluator import EvalConfig, evaluate  # noqa: E402
+from mmfnsim.leaderboard.evaluator import EvalConfig, default_scenarios, evaluate  # noqa: E402
 from mmfnsim.leaderboard.results import read_checkpoint  # noqa: E402
 from mmfnsim.leaderboard.route_runner import RunOptions  # noqa: E402
 from mmfnsim.leaderboard.statistics import INFRACTION_KEYS  # noqa: E402

@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from mmfnsim.errors import MmfnError
-from mmfnsim.leaderboard.evaluator import default_scenarios  # noqa: F401  (benchmarks import it from here)
+from mmfnsim.leaderboard.evaluator import default_scenarios
 
 
 def _fail(err: Exception) -> None:
