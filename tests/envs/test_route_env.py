@@ -170,6 +170,19 @@ def test_standing_still_is_truncated_at_the_route_timeout():
         env.step(np.zeros(3, np.float32))
 
 
+def test_standing_still_on_a_long_route_is_truncated_as_blocked():
+    """265 m: the timeout (0.8 s/m + 5 s = 217 s) lies beyond the blocked test's 180 s of standstill."""
+    env = make(routes=str(REPO_ROOT / "routes" / "training" / "routes_meadowvale_short.xml"), route_id="2", **QUIET)
+    env.reset(seed=0)
+    steps = 0
+    terminated = truncated = False
+    while not (terminated or truncated):
+        _, reward, terminated, truncated, info = env.step(np.zeros(3, np.float32))
+        steps += 1
+    assert truncated and not terminated and info["ended_by"] == ["vehicle_blocked"]
+    assert info["record"]["status"] == "Failed - Agent got blocked" and 3600 <= steps < 217 * 20
+
+
 def test_driving_straight_through_a_turn_is_terminated_as_a_deviation():
     env = make(route_id="0", **QUIET)                       # a right turn at a junction
     env.reset(seed=0)
