@@ -77,8 +77,9 @@ def forecast(world, snap, ego_id: int, center: np.ndarray, radius: float, times:
     near = ((kinds == int(ActorKind.VEHICLE)) | (kinds == int(ActorKind.WALKER)) | (kinds == int(ActorKind.PROP)))
     near &= np.asarray(snap.ids) != ego_id
     near &= np.hypot(pos[:, 0] - center[0], pos[:, 1] - center[1]) <= radius
-    idx = np.array([i for i in np.flatnonzero(near)
-                    if kinds[i] != int(ActorKind.PROP) or _solid(world, snap.ids[i])], np.int64)
+    for i in np.flatnonzero(near & (kinds == int(ActorKind.PROP))).tolist():
+        near[i] = _solid(world, snap.ids[i])
+    idx = np.flatnonzero(near)
     ids = np.asarray(snap.ids)[idx]
     kind = kinds[idx]
     p = pos[idx]
@@ -106,10 +107,12 @@ def forecast(world, snap, ego_id: int, center: np.ndarray, radius: float, times:
     box_yaw = np.where(kind[:, None] == int(ActorKind.WALKER), yaw0[:, None], yaw0[:, None] + (th - heading[:, None]))
     tm = world.traffic
     if tm is not None and len(tm) and n:
-        on_lane = np.isin(ids, tm.ids) & (kind == int(ActorKind.VEHICLE))
+        order = np.argsort(tm.ids)
+        sorted_ids = tm.ids[order]
+        at = np.minimum(np.searchsorted(sorted_ids, ids), len(sorted_ids) - 1)
+        on_lane = (sorted_ids[at] == ids) & (kind == int(ActorKind.VEHICLE))
         if on_lane.any():
-            order = np.argsort(tm.ids)
-            rows = order[np.searchsorted(tm.ids[order], ids[on_lane])]
+            rows = order[at[on_lane]]
             lx, ly, lyaw = _lane_forecast(world, rows, times)
             xy[on_lane, :, 0], xy[on_lane, :, 1], box_yaw[on_lane] = lx, ly, lyaw
     half = np.asarray(snap.extent)[idx, :2]

@@ -95,7 +95,7 @@ class ForecastPilot(ExpertAgent):
         priv = self.privileged
         world, town = priv.world, priv.town
         dense_xy, _ = self.dense_route_internal()
-        self.route_xy = dense_xy[:, :2]
+        self.route_xy = P.drivable_route(dense_xy[:, :2])
         seg = np.hypot(*np.diff(self.route_xy, axis=0).T)
         self.route_s = np.r_[0.0, np.cumsum(seg)]
         yaw = np.arctan2(*np.diff(self.route_xy, axis=0).T[::-1]) if len(seg) else np.zeros(0)
@@ -183,7 +183,8 @@ class ForecastPilot(ExpertAgent):
         return (lon < -float(ego.extent[0])) & same & (fc.kinds != int(ActorKind.PROP))
 
     def _static_blockers(self, leads, fc, world) -> list:
-        """The leading static obstacles in the ego lane (props, standing non-traffic vehicles) to pass."""
+        """The leading static obstacles in the ego lane to pass: props, and non-traffic vehicles that have
+        stood ``PARKED_S`` with no vehicle within ``QUEUE_GAP`` ahead of them."""
         tm_ids = world.traffic.ids if world.traffic is not None else np.zeros(0, np.int64)
 
         def static(ld):
@@ -191,8 +192,9 @@ class ForecastPilot(ExpertAgent):
                                                        and self.standing.get(ld.id, 0.0) >= PARKED_S)
         if not leads or leads[0].s > BLOCK_AHEAD or not static(leads[0]):
             return []
-        if leads[0].kind == int(ActorKind.VEHICLE) and any(   # a standing car with traffic ahead queues
+        if leads[0].kind == int(ActorKind.VEHICLE) and any(   # a standing car with traffic ahead queues:
                 ld.kind == int(ActorKind.VEHICLE) and ld.s - leads[0].end < QUEUE_GAP for ld in leads[1:]):
+            self.standing[leads[0].id] = 0.0                   # it is parked only once it stands alone
             return []
         out = [leads[0]]
         for ld in leads[1:]:
@@ -250,9 +252,9 @@ class ForecastPilot(ExpertAgent):
         ego_s = float(self.route_s[start] - route.s[0])
         lat0 = float(route.project(ego.pos[None, :2])[1][0])
         fc = forecast(world, snap, self.privileged.ego_id, ego.pos[:2], RADIUS[0] + RADIUS[1] * v, TIMES)
-        for aid, sp, kind in zip(fc.ids, fc.speed, fc.kinds):
-            if kind == int(ActorKind.VEHICLE):
-                self.standing[int(aid)] = self.standing.get(int(aid), 0.0) + PLAN_EVERY * 0.05 if sp < 0.2 else 0.0
+        vehicle = fc.kinds == int(ActorKind.VEHICLE)
+        for aid, sp in zip(fc.ids[vehicle].tolist(), fc.speed[vehicle].tolist()):
+            self.standing[aid] = self.standing.get(aid, 0.0) + PLAN_EVERY * 0.05 if sp < 0.2 else 0.0
         ignore = self._ignored(fc, ego)
         half = np.asarray(ego.extent[:2], float)
         back_in = float(np.clip(1.5 * v, RETURN_RAMP[0], RETURN_RAMP[1]))    # back into the lane
@@ -284,9 +286,10 @@ class ForecastPilot(ExpertAgent):
             factors.append(100.0 + CREEP_SPEED)
             which.append(0)
         which = np.array(which)
-        roll = P.simulate(v, np.array(factors), which, paths, bounds, TIMES, float(half[0]), self.accel_max,
+        stack = P.PathSet.of(paths)
+        roll = P.simulate(v, np.array(factors), which, stack, bounds, TIMES, float(half[0]), self.accel_max,
                           self.brake_max)
-        first, who = P.first_collision(which, paths, roll, fc, half, ignore)
+        first, who = P.first_collision(which, stack, roll, fc, half, ignore)
         front = roll.s + float(half[0])
         line_ok = np.ones(len(which), bool)
         for lim in line_limits:
@@ -344,8 +347,8 @@ class ForecastPilot(ExpertAgent):
         if stop is not None:
             target_speed = 0.0
         s_now, _, _ = path.project(ego.pos[None, :2])
-        tx, ty, _ = path.at(s_now + LOOKAHEAD[0] + LOOKAHEAD[1] * max(speed, 0.0))
-        dx, dy = float(tx[0]) - ego.pos[0], float(ty[0]) - ego.pos[1]
+        tx, ty, _ = path.at(s_now[0] + LOOKAHEAD[0] + LOOKAHEAD[1] * max(speed, 0.0))
+        dx, dy = tx - ego.pos[0], ty - ego.pos[1]
         c, s = math.cos(ego.yaw), math.sin(ego.yaw)
         bearing = -math.degrees(math.atan2(-dx * s + dy * c, dx * c + dy * s))   # + = right (CARLA steer)
         steer = round(float(np.clip(self.turn_controller.step(bearing / 90.0), -1.0, 1.0)), 3)

@@ -30,7 +30,29 @@ def lane_walk(s0, dist, seq, length):
 
 
 @kernel
-def _pose(path_s, xy, yaw, s):
+def project(path_s, path_xy, path_yaw, pts):
+    """(arc, lateral (+ = left), path yaw) of points (N, 2) on their nearest path point."""
+    n, m = len(pts), len(path_s)
+    s = np.empty(n)
+    lat = np.empty(n)
+    yaw = np.empty(n)
+    for i in range(n):
+        best, k = np.inf, 0
+        for j in range(m):
+            dx, dy = pts[i, 0] - path_xy[j, 0], pts[i, 1] - path_xy[j, 1]
+            d = dx * dx + dy * dy
+            if d < best:
+                best, k = d, j
+        c, sn = math.cos(path_yaw[k]), math.sin(path_yaw[k])
+        rx, ry = pts[i, 0] - path_xy[k, 0], pts[i, 1] - path_xy[k, 1]
+        s[i] = path_s[k] + rx * c + ry * sn
+        lat[i] = -rx * sn + ry * c
+        yaw[i] = path_yaw[k]
+    return s, lat, yaw
+
+
+@kernel
+def pose(path_s, xy, yaw, s):
     """(x, y, yaw) on a path at arc ``s`` (clipped to the path)."""
     m = len(path_s)
     if s <= path_s[0]:
@@ -103,7 +125,7 @@ def first_overlap(which, s, v, path_s, path_xy, path_yaw, half_x, half_y, margin
     for p in range(n_p):
         q = which[p]
         for k in range(1, n_t):
-            x, y, yaw = _pose(path_s, path_xy[q], path_yaw[q], s[p, k])
+            x, y, yaw = pose(path_s, path_xy[q], path_yaw[q], s[p, k])
             front = margin[0] + margin[1] * v[p, k]
             hx = half_x + 0.5 * front
             hy = half_y + margin[2] + margin[3] * v[p, k]

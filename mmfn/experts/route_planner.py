@@ -21,6 +21,7 @@ class RoutePlanner:
         self.min_distance = float(min_distance)
         self.max_distance = float(max_distance)
         self.positions = np.zeros((0, 2))
+        self.seg = np.zeros(0)
         self.z = np.zeros(0)
         self.commands: list = []
         self.first = 0                       # index of route[0] (popped nodes are before it)
@@ -30,6 +31,7 @@ class RoutePlanner:
         self.positions = np.asarray(positions, dtype=float)[:, :2].copy()
         self.z = np.zeros(len(self.positions)) if z is None else np.asarray(z, dtype=float).reshape(-1).copy()
         self.commands = list(commands)
+        self.seg = np.linalg.norm(np.diff(self.positions, axis=0), axis=1)   # seg[i] = |route[i+1] - route[i]|
         self.first = 0
         if len(self.positions) != len(self.commands) or len(self.positions) == 0:
             raise ValueError("a route needs as many commands as positions, and at least one node")
@@ -52,8 +54,10 @@ class RoutePlanner:
         window = WINDOW
         while True:     # the nodes up to the first one beyond max_distance (the same sums as the whole route)
             p = self.positions[self.first:self.first + window]
-            seg = np.linalg.norm(np.diff(p, axis=0), axis=1)       # seg[i-1] = |route[i] - route[i-1]|
-            cum_before = np.r_[0.0, np.cumsum(seg)][:-1]            # cum when node i is visited
+            seg = self.seg[self.first:self.first + len(p) - 1]
+            cum_before = np.empty(len(seg))                         # cum when node i is visited
+            cum_before[0] = 0.0
+            np.cumsum(seg[:-1], out=cum_before[1:])
             visited = cum_before <= self.max_distance               # the loop breaks once cum > max
             if not visited.all() or len(p) == len(self):
                 break
