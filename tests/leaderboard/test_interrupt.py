@@ -58,6 +58,12 @@ def _wait(cond, timeout=120.0):
         time.sleep(0.02)
 
 
+def _default_sigint() -> None:
+    """In the child before exec: SIGINT to its default, so that Python installs its Ctrl-C handler even
+    when the test runner itself was started in the background (where the shell ignores SIGINT)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _records(path: Path) -> int:
     try:
         return len(read_checkpoint(path).records)
@@ -77,7 +83,8 @@ def test_interrupted_run_keeps_finished_routes_and_resumes(setup, tmp_path, poin
     cmd = [sys.executable, "-m", "mmfn.cli", "--routes", str(routes), "--agent", AGENT, "--agent-config", str(conf),
            "--checkpoint", str(checkpoint), "--no-traffic", "--quiet", "--scenarios", "none",
            "--workers", str(workers)]
-    proc = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            preexec_fn=_default_sigint)
     if point == "start-up":
         time.sleep(0.3)
     elif point == "route set-up":
