@@ -79,6 +79,8 @@ def drivable_route(route_xy: np.ndarray, change_length: float = LANE_CHANGE_LENG
     if len(xy) < 2:
         return xy.copy()
     keep = np.append(True, np.hypot(*np.diff(xy, axis=0).T) > 0.05)
+    if keep.sum() < 2:                                    # a route of one point: nothing to drive
+        return xy.copy()
     xy = xy[keep]
     seg = np.diff(xy, axis=0)
     jumps = np.flatnonzero(np.hypot(seg[:, 0], seg[:, 1]) > LANE_JUMP)
