@@ -119,6 +119,8 @@ def main() -> None:
     ap.add_argument("--route-id", action="append", default=[],
                     help="With --learned: only these routes, the route follower's rig run on them beside.")
     args = ap.parse_args()
+    if args.route_id and not args.learned:
+        ap.error("--route-id needs --learned (the route follower's baseline covers the whole route file)")
     out = Path(tempfile.mkdtemp(prefix="bench-eval-"))
     os.environ.setdefault("MMFNSIM_CACHE", str(out / "cache"))
     if args.learned:

@@ -59,7 +59,7 @@ def _with_last(a: np.ndarray) -> np.ndarray:
     return np.append(a, a[-1:])
 
 
-def _arc(xy: np.ndarray) -> np.ndarray:
+def arc_length(xy: np.ndarray) -> np.ndarray:
     """Cumulative arc length of a polyline (0 at its first point)."""
     out = np.zeros(len(xy))
     np.cumsum(np.hypot(*np.diff(xy, axis=0).T), out=out[1:])
@@ -106,7 +106,7 @@ def drivable_route(route_xy: np.ndarray, change_length: float = LANE_CHANGE_LENG
         starts.append(sum(len(p) for p in pieces[:-1]) - 1)
         done = k + 1
     lane = np.vstack(pieces + [lane[done:]])
-    s = _arc(lane)
+    s = arc_length(lane)
     for j, k0 in enumerate(starts):
         lane = lane + lateral[j] * _smoothstep((s - s[k0]) / change_length)[:, None]
     return lane
@@ -124,7 +124,7 @@ def route_path(route_xy: np.ndarray, v_allow: np.ndarray, start: int, ego_xy: np
         va = np.append(va, np.full(len(more), va[-1]))
     seg = np.diff(xy, axis=0)
     yaw = _with_last(np.arctan2(seg[:, 1], seg[:, 0]))
-    s = _arc(xy)
+    s = arc_length(xy)
     rel = ego_xy - xy[0]
     s = s - (rel[0] * np.cos(yaw[0]) + rel[1] * np.sin(yaw[0]))
     return Path(xy, yaw, s, va)
