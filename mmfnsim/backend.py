@@ -209,11 +209,9 @@ def _connect(ray, backend: Backend, workers: int) -> bool:
         where = backend.ray_address or "a local instance"
         raise BackendError(f"cannot start or reach Ray ({where}): {err}".splitlines()[0],
                            hint="start the head with 'ray start --head', then --ray-address HOST:PORT") from None
-    except SystemExit as err:                     # SIGTERM while Ray was starting (its handler: sys.exit)
-        ray.shutdown()
-        if err.code == signal.SIGTERM:
-            raise KeyboardInterrupt(f"signal {err.code}") from None
-        raise
+    except SystemExit as err:                     # SIGTERM while Ray was starting: its handlers call
+        ray.shutdown()                            # sys.exit(15) before the node is up, sys.exit(1) after
+        raise KeyboardInterrupt(f"signal {signal.SIGTERM} while Ray was starting (exit {err.code})") from None
     finally:
         if main and callable(handler):
             signal.signal(signal.SIGTERM, handler)    # ray.init replaces it with sys.exit(15)
@@ -275,8 +273,9 @@ def _run_ray(backend: Backend, workers: int, fn: Callable, tasks: Sequence[Task]
                                             f"the route's timeout of {task.deadline_s or 0:.0f} s + "
                                             f"{backend.grace_s:.0f} s)"))
     finally:
-        for ref in pending:
-            with contextlib.suppress(Exception):
-                ray.cancel(ref, force=True)
-        if started:
-            ray.shutdown()
+        if started:                    # shutdown ends the tasks; a force-cancel racing a task's reply can abort
+            ray.shutdown()             # the driver in Ray's core worker ("Tried to complete task that was not pending")
+        else:
+            for ref in pending:
+                with contextlib.suppress(Exception):
+                    ray.cancel(ref, force=True)

@@ -147,10 +147,13 @@ def test_sigterm_stops_a_ray_run_and_resume_completes_it(routes, local_run, tmp_
         time.sleep(0.1)
         if checkpoint.exists() and read_checkpoint(checkpoint).records:
             break
+    assert proc.poll() is None, proc.stderr.read().decode()    # still running, with a record written
     proc.send_signal(signal.SIGTERM)
-    assert proc.wait(60) == 130
-    assert "interrupted: finished routes are kept" in proc.stderr.read().decode()
+    code = proc.wait(60)
+    stderr = proc.stderr.read().decode()
     proc.stderr.close()
+    assert code == 130, stderr
+    assert "interrupted: finished routes are kept" in stderr
     kept = comparable_records(checkpoint)
     assert 1 <= len(kept) < 6 and all(r in comparable_records(local_run) for r in kept)
     cfg = EvalConfig(routes=str(routes), agent=AGENT, checkpoint=str(checkpoint), repetitions=2, resume=True,
@@ -177,3 +180,20 @@ def test_bad_backend_options_are_refused():
         Backend("local", gpus_per_worker=0.5)
     with pytest.raises(BackendError, match="unknown backend"):
         Backend("slurm")
+
+
+@pytest.mark.parametrize("code", [signal.SIGTERM, 1])
+def test_sigterm_while_ray_starts_is_an_interrupt(monkeypatch, code):
+    """Ray's SIGTERM handlers during ray.init exit with 15 (before its node is up) or 1 (after): both interrupt."""
+    import ray
+
+    from mmfnsim.backend import _connect
+
+    def init(**_):
+        raise SystemExit(code)
+
+    monkeypatch.setattr(ray, "init", init)
+    monkeypatch.setattr(ray, "is_initialized", lambda: False)
+    monkeypatch.setattr(ray, "shutdown", lambda: None)
+    with pytest.raises(KeyboardInterrupt, match="while Ray was starting"):
+        _connect(ray, Backend("ray"), 2)
