@@ -214,7 +214,7 @@ def _connect(ray, backend: Backend, workers: int) -> bool:
         raise KeyboardInterrupt(f"signal {signal.SIGTERM} while Ray was starting (exit {err.code})") from None
     finally:
         if main and callable(handler):
-            signal.signal(signal.SIGTERM, handler)    # ray.init replaces it with sys.exit(15)
+            signal.signal(signal.SIGTERM, handler)    # ray.init replaces it with its own (sys.exit)
     return True
 
 

@@ -96,9 +96,9 @@ class ForecastPilot(ExpertAgent):
         world, town = priv.world, priv.town
         dense_xy, _ = self.dense_route_internal()
         self.route_xy = P.drivable_route(dense_xy[:, :2])
-        seg = np.hypot(*np.diff(self.route_xy, axis=0).T)
+        step = np.diff(self.route_xy, axis=0)
         self.route_s = P.arc_length(self.route_xy)
-        yaw = np.arctan2(*np.diff(self.route_xy, axis=0).T[::-1]) if len(seg) else np.zeros(0)
+        yaw = np.arctan2(step[:, 1], step[:, 0])
         yaw = np.r_[yaw, yaw[-1:]] if len(yaw) else np.zeros(len(self.route_xy))
         net = world.network
         if net is not None and len(net):
