@@ -13,12 +13,12 @@ def select_radar(points: np.ndarray, n: int = RADAR_POINTS) -> np.ndarray:
     """(n, 5) float32: ``points`` (N, 5) [depth, altitude, azimuth, velocity, is_front] cut or zero-padded.
 
     With N > n the N - n rows of the largest "time to reach" |depth / velocity| are dropped
-    (velocity 0, and 0 / 0, count as infinite: dropped first); among equal times the later rows
+    (velocity 0, 0 / 0 and overflow count as infinite: dropped first); among equal times the later rows
     go first.  The kept rows stay in their order.
     """
     pts = np.asarray(points, np.float32).reshape(-1, 5)
     if len(pts) > n:
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             ttr = np.abs(pts[:, 0] / pts[:, 3])
         ttr[np.isnan(ttr)] = np.inf
         keep = np.sort(np.argsort(ttr, kind="stable")[:n])

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from mmfn.preprocess.radar import radar_adjacency, select_radar
@@ -36,6 +38,14 @@ def test_ties_drop_the_later_rows_first():
     assert select_radar(pts, 3)[:, 1].tolist() == [0, 1, 3]
     # keep 5: of the two infinite rows the later one is dropped
     assert select_radar(pts, 5)[:, 1].tolist() == [0, 1, 2, 3, 4]
+
+
+def test_a_denormal_velocity_counts_as_infinite_without_a_warning():
+    # 50 / 1e-40 overflows float32: an infinite time to reach, dropped like v = 0, and no RuntimeWarning
+    pts = _rows([(50, 1e-40), (4, 2), (6, 3)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert select_radar(pts, 2)[:, 1].tolist() == [1, 2]
 
 
 def test_adjacency_is_the_altitude_difference():
