@@ -51,14 +51,11 @@ class RadarTokenDropout(nn.Module):
         return torch.cat([x[:, :-self.tokens], x[:, -self.tokens:] * keep / (1 - self.p)], 1)
 
 
-def open_checkpoint(ckpt: str | Path, names=None):
-    """(network in eval mode, config, training split, validation split) as the checkpoint was trained."""
-    net, cfg = load_model(ckpt)
+def splits(cfg: dict, names=None):
+    """(training, validation) datasets of a checkpoint's config, split as it was trained; ``names``: its inputs."""
     t = cfg["train"]
-    train, val = load_datasets(t["data"], preprocess_config(cfg["model"], cfg["preset"]),
-                               val_fraction=t["val_fraction"], seed=t["seed"],
-                               names=cfg["inputs"] if names is None else names, progress=False)
-    return net, cfg, train, val
+    return load_datasets(t["data"], preprocess_config(cfg["model"], cfg["preset"]), val_fraction=t["val_fraction"],
+                         seed=t["seed"], names=cfg["inputs"] if names is None else names, progress=False)
 
 
 def shown(path: str | Path) -> str:
@@ -88,9 +85,10 @@ def radar_loss(net, gpt, data, indices: np.ndarray, batch: int) -> dict:
 
 
 def probe_radar(ckpt: Path) -> dict:
-    net, cfg, train, val = open_checkpoint(ckpt)
+    net, cfg = load_model(ckpt)
     if cfg["model"] != "mmfn-radar":
         raise SystemExit(f"error: {shown(ckpt)} holds {cfg['model']}, not mmfn-radar")
+    train, val = splits(cfg)
     gpt = net.transformers[-1]
     as_trained, batch = gpt.drop, cfg["train"]["batch"]
     pick = np.sort(np.random.default_rng(0).choice(len(train), min(len(val), len(train)), replace=False))
@@ -109,11 +107,11 @@ def probe_radar(ckpt: Path) -> dict:
 
 
 def probe_starts(ckpt: Path) -> dict:
-    net, cfg, train, val = open_checkpoint(ckpt)
+    net, cfg = load_model(ckpt)
     gains = {c.MODEL: c.GAINS for c in ModelAgent.__subclasses__()}[cfg["model"]]
     if gains is None:
         raise SystemExit(f"error: {cfg['model']} drives from its control outputs, not from waypoints")
-    _, _, labels_train, labels_val = open_checkpoint(ckpt, names=("speed",))
+    (train, val), (labels_train, labels_val) = splits(cfg), splits(cfg, names=("speed",))
     rng = np.random.default_rng(0)
     result = {"checkpoint": shown(ckpt), "model": cfg["model"], "brake_speed": gains.brake_speed}
     for split, data, labels in (("train", train, labels_train), ("val", val, labels_val)):
