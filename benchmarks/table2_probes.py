@@ -13,14 +13,19 @@ and the radar tokens' per-token spread at the first block's input in both cases.
 label stays; per group, the desired speed (mmfn-spec §5: 2 |wp0 - wp1|) the model predicts, and how
 often it reaches the agent's brake_speed, i.e. how often the PID agent would not brake.
 
-    python benchmarks/table2_probes.py radar [--checkpoint DIR]
-    python benchmarks/table2_probes.py starts [--checkpoint DIR ...]
+    python benchmarks/table2_probes.py radar [--checkpoint DIR] [--out FILE]
+    python benchmarks/table2_probes.py starts [--checkpoint DIR ...] [--out FILE]
+
+Without --checkpoint the Table II checkpoints in ~/.cache/mmfn/table2/ckpt are probed and the result
+replaces benchmarks/results/table2/probe_<probe>.json; with it, the result is printed and written
+only to --out.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -28,9 +33,11 @@ import torch
 from torch import nn
 
 from mmfn.agents.model_agent import ModelAgent
+from mmfn.data.formats import write_atomic
 from mmfn.models.registry import preprocess_config
 from mmfn.train.checkpoint import load_model
 from mmfn.train.dataset import load_datasets
+from mmfnsim.errors import CheckpointError, MmfnError
 
 ROOT = Path(__file__).resolve().parents[1]
 CKPTS = Path.home() / ".cache" / "mmfn" / "table2" / "ckpt"
@@ -59,6 +66,7 @@ def splits(cfg: dict, names=None):
 
 
 def shown(path: str | Path) -> str:
+    """``path`` with the home folder written as ``~``."""
     return str(path).replace(str(Path.home()), "~")
 
 
@@ -87,7 +95,7 @@ def radar_loss(net, gpt, data, indices: np.ndarray, batch: int) -> dict:
 def probe_radar(ckpt: Path) -> dict:
     net, cfg = load_model(ckpt)
     if cfg["model"] != "mmfn-radar":
-        raise SystemExit(f"error: {shown(ckpt)} holds {cfg['model']}, not mmfn-radar")
+        raise CheckpointError(f"holds {cfg['model']}, not mmfn-radar", file=shown(ckpt))
     train, val = splits(cfg)
     gpt = net.transformers[-1]
     as_trained, batch = gpt.drop, cfg["train"]["batch"]
@@ -110,7 +118,7 @@ def probe_starts(ckpt: Path) -> dict:
     net, cfg = load_model(ckpt)
     gains = {c.MODEL: c.GAINS for c in ModelAgent.__subclasses__()}[cfg["model"]]
     if gains is None:
-        raise SystemExit(f"error: {cfg['model']} drives from its control outputs, not from waypoints")
+        raise CheckpointError(f"{cfg['model']} drives from its control outputs, not from waypoints", file=shown(ckpt))
     (train, val), (labels_train, labels_val) = splits(cfg), splits(cfg, names=("speed",))
     rng = np.random.default_rng(0)
     result = {"checkpoint": shown(ckpt), "model": cfg["model"], "brake_speed": gains.brake_speed}
@@ -136,23 +144,36 @@ def probe_starts(ckpt: Path) -> dict:
     return result
 
 
-def main() -> None:
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("probe", choices=("radar", "starts"))
     ap.add_argument("--checkpoint", action="append", default=[],
                     help="checkpoint folder(s); default: the Table II ones in ~/.cache/mmfn/table2/ckpt")
+    ap.add_argument("--out", default=None, help="write the result here (default: probe_<probe>.json in "
+                                               "benchmarks/results/table2 for the default checkpoints)")
     args = ap.parse_args()
     torch.set_num_threads(1)
-    if args.probe == "radar":
-        ckpts = [Path(p) for p in args.checkpoint] or [CKPTS / "mmfn" / "mmfn-radar"]
-        results = [probe_radar(c) for c in ckpts]
+    if args.checkpoint:
+        ckpts = [Path(p) for p in args.checkpoint]
+    elif args.probe == "radar":
+        ckpts = [CKPTS / "mmfn" / "mmfn-radar"]
     else:
-        ckpts = [Path(p) for p in args.checkpoint] or sorted(
-            p.parent for p in CKPTS.glob("*/*/config.json") if p.parent.name != "cilrs")
-        results = [probe_starts(c) for c in ckpts]
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / f"probe_{args.probe}.json").write_text(json.dumps(results, indent=2) + "\n")
-
+        ckpts = sorted(p.parent for p in CKPTS.glob("*/*/config.json") if p.parent.name != "cilrs")
+    if not ckpts:
+        print(f"error: no Table II checkpoint in {shown(CKPTS)} (python benchmarks/table2.py --stage train)",
+              file=sys.stderr)
+        return 2
+    probe = probe_radar if args.probe == "radar" else probe_starts
+    try:
+        results = [probe(c) for c in ckpts]
+    except MmfnError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    out = Path(args.out) if args.out else None if args.checkpoint else OUT / f"probe_{args.probe}.json"
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        write_atomic(out, (json.dumps(results, indent=2) + "\n").encode())
+    return 0
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
