@@ -147,7 +147,7 @@ def probe_starts(ckpt: Path) -> dict:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("probe", choices=("radar", "starts"))
-    ap.add_argument("--checkpoint", action="append", default=[],
+    ap.add_argument("--checkpoint", nargs="+", action="extend", default=[], metavar="DIR",
                     help="checkpoint folder(s); default: the Table II ones in ~/.cache/mmfn/table2/ckpt")
     ap.add_argument("--out", default=None, help="write the result here (default: probe_<probe>.json in "
                                                "benchmarks/results/table2 for the default checkpoints)")
