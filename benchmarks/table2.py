@@ -12,6 +12,8 @@ Stages, each resumable (run the script again after a kill, or in a later session
 2. ``train``: every model on every dataset with one protocol (:data:`PROTOCOL`): ROOT/ckpt/<expert>/<model>,
    a finished cell's summary (protocol, dataset, best epoch, validation L1, wall time, samples/s, the
    per-epoch log) in benchmarks/results/table2/train_<expert>_<model>.json, which is committed.
+   A committed cell whose checkpoint is gone (a fresh machine) is trained again, and the new run's best
+   epoch and validation L1 are checked against the committed ones (``retrained`` in its JSON).
 3. ``evaluate``: each trained checkpoint on ``routes/neat12.xml`` with traffic and all scenarios, one
    results file per seed in benchmarks/results/table2/eval/ (committed, resumable route by route);
    the experts' rows are the expert table's runs (benchmarks/results/expert_table/, same protocol).
@@ -46,6 +48,7 @@ from mmfn.data.dataset_index import read_index  # noqa: E402
 from mmfn.data.driver import CollectConfig, collect  # noqa: E402
 from mmfn.data.formats import write_atomic  # noqa: E402
 from mmfn.models import MODEL_NAMES  # noqa: E402
+from mmfn.train.checkpoint import CONFIG, WEIGHTS  # noqa: E402
 from mmfn.train.loop import TrainConfig, train  # noqa: E402
 from mmfnsim.leaderboard.agent import Track  # noqa: E402
 from mmfnsim.leaderboard.evaluator import EvalConfig, default_scenarios, evaluate  # noqa: E402
@@ -123,10 +126,13 @@ def stage_train(root: Path, experts: list[str], models: list[str], workers: int)
             continue
         for name in models:
             result = RESULTS / f"train_{expert}_{name}.json"
-            if result.is_file():
+            out = root / "ckpt" / expert / name
+            recorded = json.loads(result.read_text()) if result.is_file() else None
+            if recorded and trained(out):
                 print(f"train {name} on {expert} data: done")
                 continue
-            out = root / "ckpt" / expert / name
+            if recorded:
+                print(f"train {name} on {expert} data: committed, but {out} is gone: training it again")
             cfg = TrainConfig(model=name, data=(str(data),), out=str(out), preset=PROTOCOL["preset"],
                               epochs=PROTOCOL["epochs"], batch=PROTOCOL["batch"], lr=PROTOCOL["lr"],
                               weight_decay=PROTOCOL["weight_decay"], seed=PROTOCOL["seed"],
@@ -134,19 +140,33 @@ def stage_train(root: Path, experts: list[str], models: list[str], workers: int)
                               threads=os.cpu_count(), resume=True)
             t = time.perf_counter()
             summary = train(cfg)
-            config = json.loads((out / "config.json").read_text())
-            log = summary["log"]
-            write_atomic(result, json.dumps({
-                "expert": expert, "model": name, "protocol": PROTOCOL, "frames": index["frames"],
-                "train_samples": summary["train_samples"], "val_samples": summary["val_samples"],
-                "params": config["train"]["params"], "best_epoch": summary["best_epoch"],
-                "best_val_l1": summary["best_loss"],
-                "wall_s_this_run": round(time.perf_counter() - t, 1),
-                "train_s": round(sum(r["seconds"] for r in log), 1),
-                "samples_per_s": round(sum(r["samples_per_s"] for r in log) / len(log), 1),
-                "load_average": os.getloadavg(), "log": log}, indent=1).encode() + b"\n")
+            run = _train_summary(summary, time.perf_counter() - t)
+            if recorded:
+                same = (run["best_epoch"], run["best_val_l1"]) == (recorded["best_epoch"], recorded["best_val_l1"])
+                recorded.setdefault("retrained", []).append({**run, "same_as_committed": same})
+                print(f"train {name} on {expert} data: " + ("the committed run reproduced" if same else
+                      f"DIFFERS from the committed run (val L1 {run['best_val_l1']} vs {recorded['best_val_l1']})"))
+            else:
+                config = json.loads((out / "config.json").read_text())
+                recorded = {"expert": expert, "model": name, "protocol": PROTOCOL, "frames": index["frames"],
+                            "train_samples": summary["train_samples"], "val_samples": summary["val_samples"],
+                            "params": config["train"]["params"], **run, "log": summary["log"]}
+            write_atomic(result, json.dumps(recorded, indent=1).encode() + b"\n")
             print(f"train {name} on {expert} data: best epoch {summary['best_epoch']}, "
                   f"val L1 {summary['best_loss']:.4f}")
+
+
+def trained(ckpt: Path) -> bool:
+    """Whether ``ckpt`` holds a finished checkpoint's weights and config."""
+    return (ckpt / WEIGHTS).is_file() and (ckpt / CONFIG).is_file()
+
+
+def _train_summary(summary: dict, wall_s: float) -> dict:
+    log = summary["log"]
+    return {"best_epoch": summary["best_epoch"], "best_val_l1": summary["best_loss"],
+            "wall_s_this_run": round(wall_s, 1), "train_s": round(sum(r["seconds"] for r in log), 1),
+            "samples_per_s": round(sum(r["samples_per_s"] for r in log) / len(log), 1),
+            "load_average": os.getloadavg()}
 
 
 def eval_path(expert: str, model: str, seed: int) -> Path:
@@ -189,6 +209,10 @@ def stage_evaluate(root: Path, experts: list[str], models: list[str], seeds: lis
                 print(f"evaluate {name} ({expert} data): not trained yet, run --stage train first")
                 continue
             for seed in seeds:
+                if not _finished(eval_path(expert, name, seed)) and not trained(ckpt):
+                    print(f"evaluate {name} ({expert} data) seed {seed}: no checkpoint in {ckpt}, "
+                          "run --stage train (it trains a committed cell again when its checkpoint is gone)")
+                    continue
                 evaluate_cell(expert, name, seed, ckpt, workers)
 
 
