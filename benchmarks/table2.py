@@ -147,7 +147,7 @@ def stage_train(root: Path, experts: list[str], models: list[str], workers: int)
                 print(f"train {name} on {expert} data: " + ("the committed run reproduced" if same else
                       f"DIFFERS from the committed run (val L1 {run['best_val_l1']} vs {recorded['best_val_l1']})"))
             else:
-                config = json.loads((out / "config.json").read_text())
+                config = json.loads((out / CONFIG).read_text())
                 recorded = {"expert": expert, "model": name, "protocol": PROTOCOL, "frames": index["frames"],
                             "train_samples": summary["train_samples"], "val_samples": summary["val_samples"],
                             "params": config["train"]["params"], **run, "log": summary["log"]}
